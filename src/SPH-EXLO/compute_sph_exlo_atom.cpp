@@ -3,23 +3,24 @@
    This software is distributed under the GNU General Public License.
 ------------------------------------------------------------------------- */
 
-// compute sph/exlo/atom: selected per-atom SPH fields. Pressure and sound speeds are
-// evaluated from the material's EOS at the stored state; stresses are the total
-// Cauchy stress sigma = -p I + S.
+// compute sph/exlo/atom: selected per-atom SPH fields of the state of fix sph/exlo, as
+// its stress update left them (pressure and sound speed included); stresses are the
+// total Cauchy stress sigma = -p I + S.
 
 #include "compute_sph_exlo_atom.h"
 
 #include "atom.h"
 #include "error.h"
-#include "fix_sph_exlo.h"
+#include "fix.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
-#include "pair_sph_exlo.h"
+#include "pair.h"
 #include "update.h"
 
 #include "sph_exlo_state.h"
 #include "sph_exlo_tensor.h"
+#include "sph_exlo_timestep.h"
 
 #include <cmath>
 #include <cstring>
@@ -37,7 +38,7 @@ struct FieldName {
 /* ---------------------------------------------------------------------- */
 
 ComputeSPHExloAtom::ComputeSPHExloAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), fix(nullptr), pair(nullptr)
+    Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), fix(nullptr), materials(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute sph/exlo/atom", error);
 
@@ -76,26 +77,28 @@ void ComputeSPHExloAtom::init()
 {
   auto fixes = modify->get_fix_by_style("^sph/exlo$");
   if (fixes.size() != 1) error->all(FLERR, "compute sph/exlo/atom requires fix sph/exlo");
-  fix = dynamic_cast<FixSPHExlo *>(fixes[0]);
-  pair = dynamic_cast<PairSPHExlo *>(force->pair_match("^sph/exlo", 0));
-  if (!pair) error->all(FLERR, "compute sph/exlo/atom requires pair_style sph/exlo");
+  fix = fixes[0];
+  int dim = 0;
+  materials = force->pair ? static_cast<const MaterialTable *>(
+                                force->pair->extract("sph/exlo:materials", dim))
+                          : nullptr;
+  if (!materials) error->all(FLERR, "compute sph/exlo/atom requires pair_style sph/exlo");
 }
 
 /* ---------------------------------------------------------------------- */
 
 double ComputeSPHExloAtom::value(int field, int i) const
 {
-  const double *s = fix->state_array()[i];
+  const double *s = fix->array_atom[i];
   const double *S = s + State::S;
   const double rho = s[State::RHO];
-  const double e = s[State::ENERGY];
-  const Material &mat = pair->material(atom->type[i]);
+  const double p = s[State::PRESSURE];
 
   switch (field) {
     case RHO:
       return rho;
     case ENERGY:
-      return e;
+      return s[State::ENERGY];
     case EPSP:
       return s[State::EPSP];
     case DAMAGE:
@@ -107,16 +110,15 @@ double ComputeSPHExloAtom::value(int field, int i) const
     case SYZ:
       return S[XY + (field - SXY)];
     case CS:
-      return std::sqrt(mat.eos->sound_speed_sq(rho, e));
+      return s[State::SOUND_SPEED];
     case CL:
-      return std::sqrt(mat.eos->sound_speed_sq(rho, e) +
-                       4.0 * mat.strength->shear_modulus() / (3.0 * rho));
+      return longitudinal_speed(s[State::SOUND_SPEED],
+                                materials->of_type(atom->type[i]).strength->shear_modulus(), rho);
+    case PRESSURE:
+      return p;
     default:
       break;
   }
-  double p = mat.eos->pressure(rho, e);
-  if (s[State::DAMAGE] != 0.0 && p < 0.0) p = 0.0;    // as the pair style sees it
-  if (field == PRESSURE) return p;
   return -p + S[XX + (field - SXX)];    // normal stresses
 }
 
@@ -124,6 +126,12 @@ double ComputeSPHExloAtom::value(int field, int i) const
 
 void ComputeSPHExloAtom::compute_peratom()
 {
+  // the state has values only once a run (or run 0) has set it up
+  if (!fix)
+    error->all(FLERR,
+               "compute {} {}: no values before the first run; use 'run 0' before extracting "
+               "them",
+               style, id);
   invoked_peratom = update->ntimestep;
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
@@ -142,7 +150,7 @@ void ComputeSPHExloAtom::compute_peratom()
   const int nlocal = atom->nlocal;
   const int nf = fields.size();
   for (int i = 0; i < nlocal; i++) {
-    const bool in = (mask[i] & groupbit) && fix->state_array()[i][State::INITIALIZED] != 0.0;
+    const bool in = (mask[i] & groupbit) && fix->array_atom[i][State::INITIALIZED] != 0.0;
     if (nf == 1)
       vector[i] = in ? value(fields[0], i) : 0.0;
     else

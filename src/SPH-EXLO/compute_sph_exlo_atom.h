@@ -14,12 +14,11 @@ ComputeStyle(sph/exlo/atom,ComputeSPHExloAtom);
 
 #include "compute.h"
 
+#include "sph_exlo_interface.h"
+
 #include <vector>
 
 namespace LAMMPS_NS {
-
-class FixSPHExlo;
-class PairSPHExlo;
 
 class ComputeSPHExloAtom : public Compute {
  public:
@@ -35,8 +34,8 @@ class ComputeSPHExloAtom : public Compute {
   int nmax;
   double *vector;
   double **array;
-  FixSPHExlo *fix;
-  PairSPHExlo *pair;
+  class Fix *fix;    // fix sph/exlo, the owner of the state
+  const SPHExlo_NS::MaterialTable *materials;
 
   double value(int field, int i) const;
 };

@@ -10,7 +10,10 @@
 //   correct   v = v0 + dt/2 (a + a*),  q = q0 + dt/2 (dq + dq*), radial return on S
 // The rates of the last evaluation are part of the per-atom state. A step therefore
 // depends only on what is stored, and a run split by write_restart/read_restart or
-// by several run commands continues exactly as an uninterrupted one.
+// by several run commands continues exactly as an uninterrupted one. The fix is the
+// only owner of the state: it forward-communicates it to the ghost atoms before every
+// force evaluation, and the stress of each particle is updated by StressUpdate
+// (sph_exlo_stress_update.h) at the predictor and the corrector.
 
 #include "fix_sph_exlo.h"
 
@@ -22,12 +25,13 @@
 #include "memory.h"
 #include "modify.h"
 #include "output.h"
-#include "pair_sph_exlo.h"
+#include "pair.h"
 #include "update.h"
 
 #include "sph_exlo_args.h"
 #include "sph_exlo_state.h"
-#include "sph_exlo_tensor.h"
+#include "sph_exlo_stress_update.h"
+#include "sph_exlo_timestep.h"
 
 #include <cmath>
 #include <cstring>
@@ -36,10 +40,13 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 using namespace SPHExlo_NS;
 
+// what a ghost atom needs of the state: rho, e, S(6), v(3), damage, pressure, sound speed
+static constexpr int FORWARD_SIZE = 14;
+
 /* ---------------------------------------------------------------------- */
 
 FixSPHExlo::FixSPHExlo(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), state(nullptr), pair(nullptr), cfl(0.0), dtmin(0.0), dtmax(0.0),
+    Fix(lmp, narg, arg), state(nullptr), materials(nullptr), rates(nullptr), h(0.0), cfl(0.0), dtmin(0.0), dtmax(0.0),
     dtmin_fraction(1.0e-3), dt_initialized(0), xsph_eps(0.0), energy_on(1)
 {
   time_integrate = 1;
@@ -54,6 +61,7 @@ FixSPHExlo::FixSPHExlo(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 1;
   extlist = new int[5]{1, 1, 1, 0, 1};
+  comm_forward = FORWARD_SIZE;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -109,20 +117,30 @@ FixSPHExlo::~FixSPHExlo()
 
 int FixSPHExlo::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP;
+  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixSPHExlo::init()
 {
-  pair = dynamic_cast<PairSPHExlo *>(force->pair_match("^sph/exlo", 0));
-  if (!pair) error->all(FLERR, "fix sph/exlo requires pair_style sph/exlo");
+  // the pair style of this package hands over its materials and rates (extract)
+  int dim = 0;
+  materials = nullptr;
+  rates = nullptr;
+  if (force->pair) {
+    materials = static_cast<const MaterialTable *>(force->pair->extract("sph/exlo:materials", dim));
+    rates = static_cast<const ParticleRates *>(force->pair->extract("sph/exlo:rates", dim));
+  }
+  if (!materials || !rates)
+    error->all(FLERR, "fix sph/exlo requires pair_style sph/exlo or sph/exlo/rz, got {}",
+               force->pair_style ? force->pair_style : "none");
+  h = *static_cast<double *>(force->pair->extract("h", dim));
   if (modify->get_fix_by_style("^sph/exlo$").size() != 1)
     error->all(FLERR, "fix sph/exlo: only one fix sph/exlo may be defined");
   if (!energy_on)
     for (int t = 1; t <= atom->ntypes; t++) {
-      const Material &mat = pair->material(t);
+      const Material &mat = material(t);
       if (mat.eos->uses_energy() || mat.strength->uses_energy())
         error->all(FLERR,
                    "fix sph/exlo: energy no, but material {} (atom type {}) depends on the "
@@ -142,7 +160,7 @@ void FixSPHExlo::initialize_new_atoms()
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
     if (state[i][State::INITIALIZED] != 0.0) continue;
-    state[i][State::RHO] = pair->material(type[i]).rho0;
+    state[i][State::RHO] = material(type[i]).rho0;
     state[i][State::ENERGY] = 0.0;
     for (int k = 0; k < 6; k++) state[i][State::S + k] = 0.0;
     state[i][State::EPSP] = 0.0;
@@ -162,10 +180,6 @@ void FixSPHExlo::capture_rates(int only_missing)
   const int *type = atom->type;
   const double *mass = atom->mass;
   const double *rmass = atom->rmass;
-  const double *drho = pair->drho_dt();
-  const double *de = pair->denergy_dt();
-  double **dS = pair->dS_dt();
-  double **xsph = pair->xsph_sum();
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -173,15 +187,34 @@ void FixSPHExlo::capture_rates(int only_missing)
     if (only_missing && s[State::HAS_RATES] != 0.0) continue;
     const double inv_m = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
     for (int k = 0; k < 3; k++) s[State::ACC + k] = f[i][k] * inv_m;
-    s[State::DRHO] = drho[i];
-    s[State::DENERGY] = de[i];
-    for (int k = 0; k < 6; k++) s[State::DS + k] = dS[i][k];
-    for (int k = 0; k < 3; k++) s[State::XSPH + k] = xsph[i][k];
+    s[State::DRHO] = rates->drho[i];
+    s[State::DENERGY] = rates->denergy[i];
+    StressUpdate::deviator_rate(material(type[i]), s, rates->vgrad[i], &s[State::DS]);
+    for (int k = 0; k < 3; k++) s[State::XSPH + k] = rates->xsph[i][k];
     s[State::HAS_RATES] = 1.0;
     for (int k = 0; k < 3; k++) s[State::V_END + k] = atom->v[i][k];
     s[State::RHO_END] = s[State::RHO];
     s[State::ENERGY_END] = s[State::ENERGY];
   }
+}
+
+/* ----------------------------------------------------------------------
+   before the force evaluation of setup: the pressure and sound speed of the
+   state as it is now (a restart, a changed density or energy), and the ghosts
+------------------------------------------------------------------------- */
+
+void FixSPHExlo::setup_pre_force(int /*vflag*/)
+{
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (state[i][State::INITIALIZED] != 0.0)
+      StressUpdate::equation_of_state(material(type[i]), state[i]);
+  comm->forward_comm(this);
+}
+
+void FixSPHExlo::pre_force(int /*vflag*/)
+{
+  comm->forward_comm(this);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -193,7 +226,13 @@ void FixSPHExlo::setup(int /*vflag*/)
   // force evaluation
   // (and the adaptive step, which depends on the velocities)
   double **v = atom->v;
-  const bool summation = pair->density_by_summation();
+  const bool summation = rates->rho_sum != nullptr;
+  // with density by summation the pair style has just summed rho at this state
+  if (summation)
+    for (int i = 0; i < atom->nlocal; i++) {
+      state[i][State::RHO] = rates->rho_sum[i];
+      StressUpdate::equation_of_state(material(atom->type[i]), state[i]);
+    }
   int changed = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     double *s = state[i];
@@ -261,12 +300,10 @@ void FixSPHExlo::initial_integrate(int /*vflag*/)
     }
     s[State::RHO] += dt * s[State::DRHO];
     if (energy_on) s[State::ENERGY] += dt * s[State::DENERGY];
-    const StrengthModel &strength = *pair->material(type[i]).strength;
-    if (strength.has_deviator() && s[State::DAMAGE] == 0.0) {
-      for (int k = 0; k < 6; k++) s[State::S + k] += dt * s[State::DS + k];
-      strength.return_map(&s[State::S], plastic_state(s));
-    }
+    const Material &mat = material(type[i]);
+    StressUpdate::predict(mat, s, dt);
     if (!(s[State::RHO] > 0.0)) check_state(i, "predictor");
+    StressUpdate::equation_of_state(mat, s);
     if (fixed_boundary) check_box(i);
   }
 }
@@ -284,39 +321,36 @@ void FixSPHExlo::final_integrate()
   const int nlocal = atom->nlocal;
   const int dim = domain->dimension;
   const double half_dt = 0.5 * update->dt;
-  const double *drho = pair->drho_dt();
-  const double *de = pair->denergy_dt();
-  double **dS = pair->dS_dt();
-  double **L = pair->velocity_gradient();
-  double **xsph = pair->xsph_sum();
-  const bool summation = pair->density_by_summation();
+  const double *drho = rates->drho;
+  const double *de = rates->denergy;
+  double **L = rates->vgrad;
+  double **xsph = rates->xsph;
+  const double *rho_sum = rates->rho_sum;    // density by summation, else nullptr
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     double *s = state[i];
     const double inv_m = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
-    s[State::STRAIN_RATE] = equivalent_strain_rate(L[i]);
+    s[State::STRAIN_RATE] = StressUpdate::equivalent_strain_rate(L[i]);
     for (int k = 0; k < dim; k++) {
       const double a_new = f[i][k] * inv_m;
       v[i][k] = s[State::V_START + k] + half_dt * (s[State::ACC + k] + a_new);
       s[State::ACC + k] = a_new;
     }
-    // with density by summation the pair style has just set rho at this state
-    if (!summation) s[State::RHO] = s[State::RHO_START] + half_dt * (s[State::DRHO] + drho[i]);
+    // with density by summation the pair style has just summed rho at this state
+    if (rho_sum)
+      s[State::RHO] = rho_sum[i];
+    else
+      s[State::RHO] = s[State::RHO_START] + half_dt * (s[State::DRHO] + drho[i]);
     if (energy_on) s[State::ENERGY] = s[State::ENERGY_START] + half_dt * (s[State::DENERGY] + de[i]);
     s[State::DRHO] = drho[i];
     s[State::DENERGY] = de[i];
     for (int k = 0; k < 3; k++) s[State::XSPH + k] = xsph[i][k];
 
-    const StrengthModel &strength = *pair->material(type[i]).strength;
-    if (strength.has_deviator()) {
-      for (int k = 0; k < 6; k++) {
-        s[State::S + k] = s[State::S_START + k] + half_dt * (s[State::DS + k] + dS[i][k]);
-        s[State::DS + k] = dS[i][k];
-      }
-      s[State::EPSP] += strength.return_map(&s[State::S], plastic_state(s));
-    }
-    apply_failure(i);
+    const Material &mat = material(type[i]);
+    double dS[6];
+    StressUpdate::deviator_rate(mat, s, L[i], dS);
+    StressUpdate::correct(mat, s, dS, half_dt);
     for (int k = 0; k < 3; k++) s[State::V_END + k] = v[i][k];
     s[State::RHO_END] = s[State::RHO];
     s[State::ENERGY_END] = s[State::ENERGY];
@@ -341,49 +375,6 @@ void FixSPHExlo::check_box(int i)
                  atom->tag[i], "xyz"[k], x[k], domain->boxlo[k], domain->boxhi[k],
                  update->ntimestep);
   }
-}
-
-/* ----------------------------------------------------------------------
-   irreversible failure: once the material's criterion is met the particle keeps
-   no deviatoric stress (and the pair style clips its pressure at zero)
-------------------------------------------------------------------------- */
-
-void FixSPHExlo::apply_failure(int i)
-{
-  double *s = state[i];
-  const Material &mat = pair->material(atom->type[i]);
-  if (s[State::DAMAGE] == 0.0 && mat.failure->active()) {
-    const double p = mat.eos->pressure(s[State::RHO], s[State::ENERGY]);
-    if (mat.failure->fails(p, &s[State::S], s[State::EPSP])) s[State::DAMAGE] = 1.0;
-  }
-  if (s[State::DAMAGE] != 0.0)
-    for (int k = 0; k < 6; k++) s[State::S + k] = s[State::DS + k] = 0.0;
-}
-
-/* ----------------------------------------------------------------------
-   what a flow stress may depend on, from a row of the state
-------------------------------------------------------------------------- */
-
-PlasticState FixSPHExlo::plastic_state(const double *s)
-{
-  PlasticState st;
-  st.epsp = s[State::EPSP];
-  st.strain_rate = s[State::STRAIN_RATE];
-  st.energy = s[State::ENERGY];
-  return st;
-}
-
-// sqrt(2/3 d':d') of the strain rate d = sym(L), L row-major
-double FixSPHExlo::equivalent_strain_rate(const double *L)
-{
-  double Lm[3][3], d[6];
-  for (int k = 0; k < 9; k++) Lm[k / 3][k % 3] = L[k];
-  strain_rate(Lm, d);
-  const double third = (d[XX] + d[YY] + d[ZZ]) / 3.0;
-  d[XX] -= third;
-  d[YY] -= third;
-  d[ZZ] -= third;
-  return std::sqrt(2.0 / 3.0 * contract(d, d));
 }
 
 /* ----------------------------------------------------------------------
@@ -433,22 +424,24 @@ void FixSPHExlo::end_of_step()
 }
 
 /* ----------------------------------------------------------------------
-   dt = cfl h / max_i (c_L,i + |v_i| + 1.2 (alpha c_i + beta mu_max,i)), with the
-   viscous terms only where particle i is being compressed (Monaghan 1992,
-   Annu. Rev. Astron. Astrophys. 30, 543). c_L is the longitudinal elastic speed
-   sqrt(c^2 + 4G/(3 rho)) so that the elastic precursor is resolved.
+   the stable step cfl h / max_i signal_i (sph_exlo_timestep.h) from the rates of
+   the last force evaluation and the current density and velocity
 ------------------------------------------------------------------------- */
 
 double FixSPHExlo::stable_dt(tagint &tag_limit, double &c_limit, double &v_limit)
 {
   double **v = atom->v;
   const int *type = atom->type;
-  const double *cs = pair->sound_speed();
-  const double *mu = pair->max_compression_rate();
-  const double alpha = pair->viscosity_alpha();
-  const double beta = pair->viscosity_beta();
-  const double h = pair->smoothing_length();
-  const double *contact_omega = pair->contact_frequency();    // nullptr without contact
+  const double *cs = rates->sound_speed;
+  const double *viscous = rates->viscous_signal;
+  const double *contact_omega = rates->contact_frequency;    // nullptr without contact
+  auto c_long = [&](int i) {
+    return longitudinal_speed(cs[i], material(type[i]).strength->shear_modulus(),
+                              state[i][State::RHO]);
+  };
+  auto speed = [&](int i) {
+    return std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+  };
 
   struct {
     double value;
@@ -456,13 +449,8 @@ double FixSPHExlo::stable_dt(tagint &tag_limit, double &c_limit, double &v_limit
   } local{0.0, comm->me}, global{0.0, 0};
   int ilimit = -1;
   for (int i = 0; i < atom->nlocal; i++) {
-    const double G = pair->material(type[i]).strength->shear_modulus();
-    const double cl = std::sqrt(cs[i] * cs[i] + 4.0 * G / (3.0 * state[i][State::RHO]));
-    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    double signal = cl + speed;
-    if (mu[i] > 0.0) signal += 1.2 * (alpha * cs[i] + beta * mu[i]);
-    // a contact spring of frequency omega as a signal speed h omega: dt <= cfl/omega
-    if (contact_omega && h * contact_omega[i] > signal) signal = h * contact_omega[i];
+    const double h_omega = contact_omega ? h * contact_omega[i] : 0.0;
+    const double signal = signal_speed(c_long(i), speed(i), viscous[i], h_omega);
     if (signal > local.value) {
       local.value = signal;
       ilimit = i;
@@ -472,11 +460,9 @@ double FixSPHExlo::stable_dt(tagint &tag_limit, double &c_limit, double &v_limit
 
   double info[3] = {0.0, 0.0, 0.0};
   if (comm->me == global.rank && ilimit >= 0) {
-    const double G = pair->material(type[ilimit]).strength->shear_modulus();
     info[0] = atom->tag[ilimit];
-    info[1] = std::sqrt(cs[ilimit] * cs[ilimit] + 4.0 * G / (3.0 * state[ilimit][State::RHO]));
-    info[2] = std::sqrt(v[ilimit][0] * v[ilimit][0] + v[ilimit][1] * v[ilimit][1] +
-                        v[ilimit][2] * v[ilimit][2]);
+    info[1] = c_long(ilimit);
+    info[2] = speed(ilimit);
   }
   MPI_Bcast(info, 3, MPI_DOUBLE, global.rank, world);
   tag_limit = static_cast<tagint>(info[0]);
@@ -519,7 +505,7 @@ double FixSPHExlo::compute_vector(int n)
   const int *type = atom->type;
   const double *mass = atom->mass;
   const double *rmass = atom->rmass;
-  double local[3] = {0.0, 0.0, pair->contact_energy()}, global[3];
+  double local[3] = {0.0, 0.0, rates ? rates->contact_energy : 0.0}, global[3];
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double m = rmass ? rmass[i] : mass[type[i]];
@@ -578,8 +564,11 @@ void FixSPHExlo::unpack_restart(int nlocal, int nth)
   // because other fixes pack it
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  // a file written with fewer columns leaves the rest at zero; the pressure and sound
+  // speed are recomputed at setup
+  const int stored = static_cast<int>(extra[nlocal][m]) - 1;
   m++;
-  for (int k = 0; k < State::NCOLUMNS; k++) state[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < State::NCOLUMNS; k++) state[nlocal][k] = k < stored ? extra[nlocal][m++] : 0.0;
 }
 
 int FixSPHExlo::size_restart(int /*nlocal*/)
@@ -616,4 +605,53 @@ void FixSPHExlo::restart(char *buf)
 double FixSPHExlo::memory_usage()
 {
   return static_cast<double>(atom->nmax) * State::NCOLUMNS * sizeof(double);
+}
+
+/* ----------------------------------------------------------------------
+   forward communication: what the pair style reads of the ghost atoms
+------------------------------------------------------------------------- */
+
+int FixSPHExlo::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  double **v = atom->v;
+  int m = 0;
+  for (int i = 0; i < n; i++) {
+    const double *s = state[list[i]];
+    const double *vj = v[list[i]];
+    buf[m++] = s[State::RHO];
+    buf[m++] = s[State::ENERGY];
+    for (int k = 0; k < 6; k++) buf[m++] = s[State::S + k];
+    for (int k = 0; k < 3; k++) buf[m++] = vj[k];
+    buf[m++] = s[State::DAMAGE];
+    buf[m++] = s[State::PRESSURE];
+    buf[m++] = s[State::SOUND_SPEED];
+  }
+  return m;
+}
+
+void FixSPHExlo::unpack_forward_comm(int n, int first, double *buf)
+{
+  double **v = atom->v;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    double *s = state[i];
+    s[State::RHO] = buf[m++];
+    s[State::ENERGY] = buf[m++];
+    for (int k = 0; k < 6; k++) s[State::S + k] = buf[m++];
+    for (int k = 0; k < 3; k++) v[i][k] = buf[m++];
+    s[State::DAMAGE] = buf[m++];
+    s[State::PRESSURE] = buf[m++];
+    s[State::SOUND_SPEED] = buf[m++];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   xsph: the XSPH factor, which tells the pair style whether to form the sums
+------------------------------------------------------------------------- */
+
+void *FixSPHExlo::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "xsph") == 0) return (void *) &xsph_eps;
+  return nullptr;
 }

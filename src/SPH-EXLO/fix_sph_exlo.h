@@ -14,11 +14,9 @@ FixStyle(sph/exlo,FixSPHExlo);
 
 #include "fix.h"
 
-#include "sph_exlo_strength.h"
+#include "sph_exlo_interface.h"
 
 namespace LAMMPS_NS {
-
-class PairSPHExlo;
 
 class FixSPHExlo : public Fix {
  public:
@@ -26,6 +24,8 @@ class FixSPHExlo : public Fix {
   ~FixSPHExlo() override;
   int setmask() override;
   void init() override;
+  void setup_pre_force(int) override;
+  void pre_force(int) override;
   void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
@@ -45,14 +45,16 @@ class FixSPHExlo : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
   double memory_usage() override;
-
-  double **state_array() const { return state; }
-  double xsph_epsilon() const { return xsph_eps; }
-  bool energy_integrated() const { return energy_on != 0; }
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  void *extract(const char *, int &) override;
 
  protected:
   double **state;
-  PairSPHExlo *pair;
+  // what the pair style provides (sph_exlo_interface.h), looked up in init()
+  const SPHExlo_NS::MaterialTable *materials;
+  const SPHExlo_NS::ParticleRates *rates;
+  double h;               // smoothing length of the pair style
 
   double cfl;             // Courant factor, 0 = fixed time step
   double dtmin, dtmax;    // floor and ceiling of the adaptive step, 0 = automatic / none
@@ -64,10 +66,8 @@ class FixSPHExlo : public Fix {
   void initialize_new_atoms();
   void capture_rates(int only_missing);
   void check_state(int i, const char *where);
-  void apply_failure(int i);
   void check_box(int i);
-  static SPHExlo_NS::PlasticState plastic_state(const double *s);
-  static double equivalent_strain_rate(const double *L);
+  const SPHExlo_NS::Material &material(int type) const { return materials->of_type(type); }
   double stable_dt(tagint &tag_limit, double &c_limit, double &v_limit);
   void apply_dt(double dt);
 };

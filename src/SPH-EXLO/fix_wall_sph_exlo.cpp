@@ -225,3 +225,14 @@ void FixWallSPHExlo::restart(char *buf)
   work = list[1];
   reflected = static_cast<bigint>(list[2]);
 }
+
+/* ----------------------------------------------------------------------
+   sph/exlo:mirror_planes: this fix as a source of mirror planes for the pair styles
+------------------------------------------------------------------------- */
+
+void *FixWallSPHExlo::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "sph/exlo:mirror_planes") == 0) return static_cast<MirrorSource *>(this);
+  return nullptr;
+}

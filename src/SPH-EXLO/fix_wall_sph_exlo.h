@@ -20,7 +20,7 @@ FixStyle(wall/sph/exlo,FixWallSPHExlo);
 
 namespace LAMMPS_NS {
 
-class FixWallSPHExlo : public Fix {
+class FixWallSPHExlo : public Fix, public SPHExlo_NS::MirrorSource {
  public:
   FixWallSPHExlo(class LAMMPS *, int, char **);
   int setmask() override;
@@ -30,10 +30,11 @@ class FixWallSPHExlo : public Fix {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  void *extract(const char *, int &) override;
 
   // planes at the current time, with their force accumulators cleared; called by
   // pair sph/exlo before every force evaluation
-  void append_planes(std::vector<SPHExlo_NS::MirrorPlane> &planes);
+  void append_planes(std::vector<SPHExlo_NS::MirrorPlane> &planes) override;
 
  protected:
   struct Wall {

@@ -50,13 +50,12 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_sph_exlo.h"
-#include "fix_wall_sph_exlo.h"
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "update.h"
 
+#include "sph_exlo_pair_interaction.h"
 #include "sph_exlo_state.h"
 #include "sph_exlo_tensor.h"
 
@@ -75,7 +74,7 @@ static constexpr int COMM_REVERSE_RZ = 16;
 /* ---------------------------------------------------------------------- */
 
 PairSPHExloRZ::PairSPHExloRZ(LAMMPS *lmp) :
-    PairSPHExlo(lmp), hoop_form(HOOP_EXACT), axis_dt(1), nmax_rz(0), kappa(nullptr)
+    PairSPHExlo(lmp), hoop_form(HOOP_EXACT), axis_dt(1), nmax_rz(0), kappa(nullptr), eta(nullptr)
 {
   comm_reverse = COMM_REVERSE_RZ;
 }
@@ -84,6 +83,7 @@ PairSPHExloRZ::~PairSPHExloRZ()
 {
   if (copymode) return;
   memory->destroy(kappa);
+  memory->destroy(eta);
 }
 
 /* ----------------------------------------------------------------------
@@ -154,7 +154,7 @@ void PairSPHExloRZ::init_style()
   // the axis r = 0 is a property of the coordinates, handled here; a wall normal to x
   // would be a plane of mirror symmetry, which is not one in axisymmetry
   std::vector<MirrorPlane> planes;
-  for (auto *wall_fix : wall_fixes) wall_fix->append_planes(planes);
+  for (auto *source : mirror_sources) source->append_planes(planes);
   for (const auto &p : planes)
     if (p.axis == 0)
       error->all(FLERR,
@@ -170,7 +170,9 @@ void PairSPHExloRZ::grow_rz_arrays()
   if (atom->nmax <= nmax_rz) return;
   nmax_rz = atom->nmax;
   memory->destroy(kappa);
+  memory->destroy(eta);
   memory->create(kappa, nmax_rz, "sph/exlo/rz:kappa");
+  memory->create(eta, nmax_rz, "sph/exlo/rz:eta");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -178,7 +180,7 @@ void PairSPHExloRZ::grow_rz_arrays()
 void PairSPHExloRZ::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  grow_work_arrays();
+  begin_evaluation();
   grow_rz_arrays();
 
   // an atom on or behind the axis has no ring: stop with its id before 1/r is used
@@ -203,14 +205,29 @@ void PairSPHExloRZ::compute(int eflag, int vflag)
                "pair_style sph/exlo/rz: ghost atoms have no mass; with fix property/atom rmass "
                "add 'ghost yes'");
 
-  comm->forward_comm(this);
-  xsph_on = fix_state->xsph_epsilon() > 0.0;
-  walls.clear();
-  for (auto *wall_fix : wall_fixes) wall_fix->append_planes(walls);
-
   prepare_atoms();
-  real_pairs();
-  image_pairs();
+  auto run = [this](auto kernel, auto terms) {
+    constexpr KernelType K = decltype(kernel)::value;
+    constexpr int T = decltype(terms)::value;
+    real_pairs_rz<K, T>();
+    image_pairs<K, T>();
+  };
+  using XSPH_OFF = std::integral_constant<int, TERM_STRENGTH>;
+  using XSPH_ON = std::integral_constant<int, TERM_STRENGTH | TERM_XSPH>;
+  switch (kern.type) {
+    case KernelType::CUBIC_SPLINE: {
+      std::integral_constant<KernelType, KernelType::CUBIC_SPLINE> k;
+      xsph_on ? run(k, XSPH_ON()) : run(k, XSPH_OFF());
+    } break;
+    case KernelType::WENDLAND_C2: {
+      std::integral_constant<KernelType, KernelType::WENDLAND_C2> k;
+      xsph_on ? run(k, XSPH_ON()) : run(k, XSPH_OFF());
+    } break;
+    case KernelType::WENDLAND_C4: {
+      std::integral_constant<KernelType, KernelType::WENDLAND_C4> k;
+      xsph_on ? run(k, XSPH_ON()) : run(k, XSPH_OFF());
+    } break;
+  }
   if (force->newton_pair) comm->reverse_comm(this);
   finish_rates_rz();
 
@@ -218,19 +235,20 @@ void PairSPHExloRZ::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   pressure, sound speed and B = sigma/(rho eta) of every atom, zeroed sums
+   density, pressure, sound speed, planar density eta and B = sigma/(rho eta) of
+   every atom, zeroed sums
 ------------------------------------------------------------------------- */
 
 void PairSPHExloRZ::prepare_atoms()
 {
   double **x = atom->x;
   const int nall = atom->nlocal + atom->nghost;
-  double **state = fix_state->state_array();
 
   for (int i = 0; i < nall; i++) {
     start_sums(i);
     kappa[i] = 0.0;
-    const double rho = state[i][State::RHO];
+    const double rho = density[i];
+    eta[i] = TWO_PI * x[i][0] * rho;
     // sigma_rho2 holds B = sigma/(rho eta) here (in-plane components only)
     const double inv = 1.0 / (rho * TWO_PI * x[i][0] * rho);
     const double *S = &state[i][State::S];
@@ -242,58 +260,21 @@ void PairSPHExloRZ::prepare_atoms()
 
 /* ---------------------------------------------------------------------- */
 
-PairSPHExloRZ::Side PairSPHExloRZ::side_of(int j) const
+PairSide PairSPHExloRZ::side_rz(int j) const
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **state = fix_state->state_array();
-  Side s;
-  s.x[0] = x[j][0];
-  s.x[1] = x[j][1];
-  s.v[0] = v[j][0];
-  s.v[1] = v[j][1];
-  s.m = atom->rmass[j];
-  s.rho = state[j][State::RHO];
-  s.eta = TWO_PI * x[j][0] * s.rho;
-  s.c = csound[j];
-  s.B[0] = sigma_rho2[j][XX];
-  s.B[1] = sigma_rho2[j][YY];
-  s.B[2] = sigma_rho2[j][XY];
-  return s;
-}
-
-/* ----------------------------------------------------------------------
-   image of atom j across the axis and/or a wall normal to z; false if a contact
-   wall has no mirror for j (material in normal tension moving off the wall)
-------------------------------------------------------------------------- */
-
-bool PairSPHExloRZ::image_of(int j, const Image &img, Side &s) const
-{
-  s = side_of(j);
-  if (img.wall) {
-    const MirrorPlane &w = *img.wall;
-    double **state = fix_state->state_array();
-    if (!w.has_mirror(pressure[j], &state[j][State::S], atom->v[j])) return false;
-    s.x[1] = 2.0 * w.position - s.x[1];
-    s.v[1] = 2.0 * w.velocity - s.v[1];
-    if (w.noslip) s.v[0] = -s.v[0];
-    s.B[2] = -s.B[2];
-  }
-  if (img.axis) {
-    s.x[0] = -s.x[0];
-    s.v[0] = -s.v[0];
-    s.B[2] = -s.B[2];
-  }
-  return true;
+  return {atom->x[j], atom->v[j], eta[j], csound[j], sigma_rho2[j], 0.0, nullptr};
 }
 
 /* ----------------------------------------------------------------------
    the pairs of real (owned and LAMMPS ghost) atoms
 ------------------------------------------------------------------------- */
 
-void PairSPHExloRZ::real_pairs()
+template <KernelType K, int TERMS> void PairSPHExloRZ::real_pairs_rz()
 {
+  constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
+  double **x = atom->x;
   double **f = atom->f;
+  const double *rmass = atom->rmass;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double h = kern.h;
@@ -306,129 +287,127 @@ void PairSPHExloRZ::real_pairs()
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const Side a = side_of(i);
+    const PairSide a = side_rz(i);
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double dx = a.x[0] - atom->x[j][0], dy = a.x[1] - atom->x[j][1];
-      const double rsq = dx * dx + dy * dy;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0};
+      const double rsq = del[0] * del[0] + del[1] * del[1];
       if (rsq >= cutoff_sq) continue;
-      const Side b = side_of(j);
       support_count[i] += 1.0;
       support_count[j] += 1.0;
-
-      const double r = std::sqrt(rsq);
-      const double gw = kern.dw_over_r(r);
-      const double gx = gw * dx, gy = gw * dy;
-      const double dvx = a.v[0] - b.v[0], dvy = a.v[1] - b.v[1];
-      const double vdotg = dvx * gx + dvy * gy;
-
-      double compression;
-      const double visc = viscosity(a, b, dvx * dx + dvy * dy, rsq, compression);
-      if (compression > mu_max[i]) mu_max[i] = compression;
-      if (compression > mu_max[j]) mu_max[j] = compression;
-      const double bxx = a.B[0] + b.B[0] - visc, byy = a.B[1] + b.B[1] - visc;
-      const double bxy = a.B[2] + b.B[2];
-      const double mm = a.m * b.m;
-      const double fx = mm * (bxx * gx + bxy * gy), fy = mm * (bxy * gx + byy * gy);
-      const double heat = 0.5 * visc * vdotg;
-      const double dk = gx * (1.0 / a.eta - 1.0 / b.eta);
-      const double wx = xsph_on ? kern.w(r) * 2.0 / (a.eta + b.eta) : 0.0;
+      PairRates r;
+      pair_interaction<Axisymmetric, TERMS, MonaghanViscosity, K>(kern, viscosity, a, side_rz(j),
+                                                                  del, rsq, 1.0, 0.0, 0, r);
+      if (r.compression > mu_max[i]) mu_max[i] = r.compression;
+      if (r.compression > mu_max[j]) mu_max[j] = r.compression;
+      const double mi = rmass[i], mj = rmass[j];
+      const double mm = mi * mj;
+      const double fx = mm * r.acc[0], fy = mm * r.acc[1];
+      const double gx = r.g[0], gy = r.g[1], dvx = r.dv[0], dvy = r.dv[1];
 
       f[i][0] += fx;
       f[i][1] += fy;
-      denergy[i] += b.m * heat;
+      denergy[i] += mj * r.ework;
       double *Li = vgrad[i];
-      Li[0] -= b.m * dvx * gx;
-      Li[1] -= b.m * dvx * gy;
-      Li[3] -= b.m * dvy * gx;
-      Li[4] -= b.m * dvy * gy;
-      kappa[i] += b.m * dk;
-      xsph[i][0] -= b.m * wx * dvx;
-      xsph[i][1] -= b.m * wx * dvy;
+      Li[0] -= mj * dvx * gx;
+      Li[1] -= mj * dvx * gy;
+      Li[3] -= mj * dvy * gx;
+      Li[4] -= mj * dvy * gy;
+      const double dk = gx * (1.0 / a.d - 1.0 / eta[j]);
+      kappa[i] += mj * dk;
+      if (XSPH) {
+        xsph[i][0] -= mj * r.wx * dvx;
+        xsph[i][1] -= mj * r.wx * dvy;
+      }
       if (newton_pair || j < nlocal) {
         // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
         f[j][0] -= fx;
         f[j][1] -= fy;
-        denergy[j] += a.m * heat;
+        denergy[j] += mi * r.ework;
         double *Lj = vgrad[j];
-        Lj[0] -= a.m * dvx * gx;
-        Lj[1] -= a.m * dvx * gy;
-        Lj[3] -= a.m * dvy * gx;
-        Lj[4] -= a.m * dvy * gy;
-        kappa[j] += a.m * dk;
-        xsph[j][0] += a.m * wx * dvx;
-        xsph[j][1] += a.m * wx * dvy;
+        Lj[0] -= mi * dvx * gx;
+        Lj[1] -= mi * dvx * gy;
+        Lj[3] -= mi * dvy * gx;
+        Lj[4] -= mi * dvy * gy;
+        kappa[j] += mi * dk;
+        if (XSPH) {
+          xsph[j][0] += mi * r.wx * dvx;
+          xsph[j][1] += mi * r.wx * dvy;
+        }
       }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, dx, dy, 0.0);
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, del[0], del[1], 0.0);
     }
   }
 }
 
 /* ----------------------------------------------------------------------
-   Monaghan viscosity of a pair in the planar form (divided by the mean planar
-   density, like the bracket B = sigma/(rho eta)), acting only on approaching
-   pairs; compression is -mu for those and 0 otherwise
+   what the image of atom j (across the axis and/or a wall normal to z) induces
+   in atom ia. The image's mass has the sign -1 across the axis, where eta is
+   continued as an odd function: m' (B_a + B'_b) with m' = sign m_b and
+   B'_b = sign R B_b R / (rho eta), i.e. the image's own bracket keeps the
+   positive weight m_b and the one of a changes sign with m'. A contact wall
+   has no mirror for j when its material is in normal tension moving off it.
 ------------------------------------------------------------------------- */
 
-double PairSPHExloRZ::viscosity(const Side &a, const Side &b, double vdotr, double rsq,
-                                double &compression) const
+template <KernelType K, int TERMS>
+void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, double buf[3][6])
 {
-  compression = 0.0;
-  if (vdotr >= 0.0) return 0.0;
-  const double h = kern.h;
-  const double mu = h * vdotr / (rsq + eta2 * h * h);
-  compression = -mu;
-  return (-alpha * 0.5 * (a.c + b.c) * mu + beta * mu * mu) / (0.5 * (a.eta + b.eta));
-}
-
-/* ----------------------------------------------------------------------
-   what image b induces in particle a; sign is the sign of the image's mass
-   (-1 for an image across the axis, where eta is continued as an odd function)
-------------------------------------------------------------------------- */
-
-void PairSPHExloRZ::one_sided(int ia, const Side &b, double sign, const MirrorPlane *wall)
-{
-  const double h = kern.h;
-  const Side a = side_of(ia);
-  const double dx = a.x[0] - b.x[0], dy = a.x[1] - b.x[1];
-  const double rsq = dx * dx + dy * dy;
-  if (rsq >= 4.0 * h * h) return;
+  constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
+  double **x = atom->x;
+  double **v = atom->v;
+  double *xm = buf[0], *vm = buf[1], *Bm = buf[2];
+  for (int k = 0; k < 2; k++) {
+    xm[k] = x[j][k];
+    vm[k] = v[j][k];
+  }
+  Bm[XX] = sigma_rho2[j][XX];
+  Bm[YY] = sigma_rho2[j][YY];
+  Bm[XY] = sigma_rho2[j][XY];
+  if (img.wall) {
+    const MirrorPlane &w = *img.wall;
+    if (!w.has_mirror(pressure[j], &state[j][State::S], v[j])) return;
+    xm[1] = 2.0 * w.position - xm[1];
+    vm[1] = 2.0 * w.velocity - vm[1];
+    if (w.noslip) vm[0] = -vm[0];
+    Bm[XY] = -Bm[XY];
+  }
+  if (img.axis) {
+    xm[0] = -xm[0];
+    vm[0] = -vm[0];
+    Bm[XY] = -Bm[XY];
+  }
+  const double sign = img.axis ? -1.0 : 1.0;
+  const double del[3] = {x[ia][0] - xm[0], x[ia][1] - xm[1], 0.0};
+  const double rsq = del[0] * del[0] + del[1] * del[1];
+  if (rsq >= 4.0 * kern.h * kern.h) return;
   support_count[ia] += 1.0;
-  const double r = std::sqrt(rsq);
-  const double gw = kern.dw_over_r(r);
-  const double gx = gw * dx, gy = gw * dy;
-  const double dvx = a.v[0] - b.v[0], dvy = a.v[1] - b.v[1];
-  const double vdotg = dvx * gx + dvy * gy;
-
-  double compression;
-  const double visc = viscosity(a, b, dvx * dx + dvy * dy, rsq, compression);
-  if (compression > mu_max[ia]) mu_max[ia] = compression;
-  // m' (B_a + B'_b) with m' = sign m_b and B'_b = sign R B_b R / (rho eta): the image's
-  // own bracket keeps the positive weight m_b, the one of a changes sign with m'
-  const double bxx = sign * a.B[0] + b.B[0] - visc, byy = sign * a.B[1] + b.B[1] - visc;
-  const double bxy = sign * a.B[2] + b.B[2];
-  const double fx = a.m * b.m * (bxx * gx + bxy * gy), fy = a.m * b.m * (bxy * gx + byy * gy);
+  const PairSide b = {xm, vm, eta[j], csound[j], Bm, 0.0, nullptr};
+  PairRates r;
+  pair_interaction<Axisymmetric, TERMS, MonaghanViscosity, K>(kern, viscosity, side_rz(ia), b, del,
+                                                              rsq, sign, 0.0, 0, r);
+  if (r.compression > mu_max[ia]) mu_max[ia] = r.compression;
+  const double mb = atom->rmass[j];
+  const double fx = atom->rmass[ia] * mb * r.acc[0], fy = atom->rmass[ia] * mb * r.acc[1];
   double **f = atom->f;
   f[ia][0] += fx;
   f[ia][1] += fy;
-  if (wall) {
-    wall->force[0] -= fx;
-    wall->force[1] -= fy;
+  if (img.wall) {
+    img.wall->force[0] -= fx;
+    img.wall->force[1] -= fy;
   }
-  denergy[ia] += b.m * 0.5 * visc * vdotg;
-  const double ms = sign * b.m;
+  denergy[ia] += mb * 0.5 * r.pi * r.vdotg;    // r.ework, in this loop's order
+  const double ms = sign * mb;
   double *L = vgrad[ia];
-  L[0] -= ms * dvx * gx;
-  L[1] -= ms * dvx * gy;
-  L[3] -= ms * dvy * gx;
-  L[4] -= ms * dvy * gy;
-  kappa[ia] += b.m * gx * (sign / a.eta - 1.0 / b.eta);
-  if (xsph_on) {
-    const double wx = kern.w(r) * 2.0 / (a.eta + b.eta);
-    xsph[ia][0] -= b.m * wx * dvx;
-    xsph[ia][1] -= b.m * wx * dvy;
+  L[0] -= ms * r.dv[0] * r.g[0];
+  L[1] -= ms * r.dv[0] * r.g[1];
+  L[3] -= ms * r.dv[1] * r.g[0];
+  L[4] -= ms * r.dv[1] * r.g[1];
+  kappa[ia] += mb * r.g[0] * (sign / eta[ia] - 1.0 / eta[j]);
+  if (XSPH) {
+    xsph[ia][0] -= mb * r.wx * r.dv[0];
+    xsph[ia][1] -= mb * r.wx * r.dv[1];
   }
 }
 
@@ -438,7 +417,7 @@ void PairSPHExloRZ::one_sided(int ia, const Side &b, double sign, const MirrorPl
    neighbour list supplies every pair; the self-images of i come on top.
 ------------------------------------------------------------------------- */
 
-void PairSPHExloRZ::image_pairs()
+template <KernelType K, int TERMS> void PairSPHExloRZ::image_pairs()
 {
   double **x = atom->x;
   const int nlocal = atom->nlocal;
@@ -461,20 +440,19 @@ void PairSPHExloRZ::image_pairs()
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  Side s;
+  double buf[3][6];
   for (const auto &img : images) {
-    const double sign = img.axis ? -1.0 : 1.0;
     for (int ii = 0; ii < inum; ii++) {
       const int i = ilist[ii];
       if (!near(img, i)) continue;
-      if (image_of(i, img, s)) one_sided(i, s, sign, img.wall);
+      one_sided<K, TERMS>(i, i, img, buf);
       const int *jlist = firstneigh[i];
       const int jnum = numneigh[i];
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
         if (!near(img, j)) continue;
-        if (image_of(j, img, s)) one_sided(i, s, sign, img.wall);
-        if ((newton_pair || j < nlocal) && image_of(i, img, s)) one_sided(j, s, sign, img.wall);
+        one_sided<K, TERMS>(i, j, img, buf);
+        if (newton_pair || j < nlocal) one_sided<K, TERMS>(j, i, img, buf);
       }
     }
   }
@@ -493,12 +471,11 @@ void PairSPHExloRZ::finish_rates_rz()
   double **v = atom->v;
   double **f = atom->f;
   const double *rmass = atom->rmass;
-  double **state = fix_state->state_array();
 
   for (int i = 0; i < nlocal; i++) {
     check_isolated(i);
     const Material &mat = material(type[i]);
-    const double rhoi = state[i][State::RHO];
+    const double rhoi = density[i];
     const double inv_eta = 1.0 / (TWO_PI * x[i][0] * rhoi);
     const double k = (hoop_form == HOOP_KERNEL) ? kappa[i] : 1.0 / x[i][0];
     double L[3][3] = {{vgrad[i][0] * inv_eta, vgrad[i][1] * inv_eta, 0.0},
@@ -515,22 +492,19 @@ void PairSPHExloRZ::finish_rates_rz()
     // stress power sigma : D / rho; the viscous heating is already in denergy
     denergy[i] -= pressure[i] * trace / rhoi;
     if (mat.strength->has_deviator()) {
-      jaumann_deviator_rate(Si, L, mat.strength->shear_modulus(), dS[i]);
       double d[6];
       strain_rate(L, d);
       denergy[i] += contract(Si, d) / rhoi;
-    } else {
-      for (int n = 0; n < 6; n++) dS[i][n] = 0.0;
     }
 
     // A ring of radius r has a hoop stiffness of its own: its radial oscillation has
     // the frequency c_L / r, higher than any in-plane mode when r < h (c_L/r = 2.4 c_L/h
     // for the innermost column at r = dx/2, h = 1.2 dx). The time step of fix sph/exlo
-    // is cfl h / (c_L + ...); with the sound speed it reads from here raised so that
-    // its c_L becomes c_L h / r, the step resolves that oscillation as it resolves the
-    // in-plane ones. Without it, inviscid runs grow an oscillation of the innermost
-    // rings (the predictor-corrector amplifies undamped modes by (omega dt)^4 / 8 per
-    // step). csound is not used again in this evaluation.
+    // is cfl h / (c_L + ...) (sph_exlo_timestep.h); with the sound speed of the rates
+    // raised so that its c_L becomes c_L h / r, the step resolves that oscillation as it
+    // resolves the in-plane ones. Without it, inviscid runs grow an oscillation of the
+    // innermost rings (the predictor-corrector amplifies undamped modes by
+    // (omega dt)^4 / 8 per step). csound is not used again in this evaluation.
     const double r = x[i][0];
     if (axis_dt && r < kern.h) {
       const double shear_term = 4.0 * mat.strength->shear_modulus() / (3.0 * rhoi);
@@ -538,6 +512,7 @@ void PairSPHExloRZ::finish_rates_rz()
       const double cl2 = (csound[i] * csound[i] + shear_term) * scale * scale;
       csound[i] = std::sqrt(cl2 - shear_term);
     }
+    viscous_signal[i] = viscosity.signal(csound[i], mu_max[i]);
   }
 }
 
@@ -577,5 +552,5 @@ void PairSPHExloRZ::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairSPHExloRZ::memory_usage()
 {
-  return PairSPHExlo::memory_usage() + static_cast<double>(nmax_rz) * sizeof(double);
+  return PairSPHExlo::memory_usage() + 2.0 * nmax_rz * sizeof(double);
 }

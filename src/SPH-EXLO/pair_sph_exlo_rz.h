@@ -41,27 +41,20 @@ class PairSPHExloRZ : public PairSPHExlo {
 
   int nmax_rz;
   double *kappa;    // kernel estimate of d(ln eta)/dr, the hoop factor of "hoop kernel"
+  double *eta;      // planar density 2 pi r rho
 
-  // one side of an interaction as seen by particle a: the neighbour b, or an image of
-  // it across the axis and/or a wall
-  struct Side {
-    double x[2], v[2];
-    double m, rho, eta, c;
-    double B[3];    // sigma/(rho eta), in-plane rr zz rz
-  };
+  // an image of a neighbour across the axis and/or a wall normal to z
   struct Image {
     const SPHExlo_NS::MirrorPlane *wall;    // nullptr: no wall reflection
     bool axis;                              // reflected across r = 0
   };
 
   void prepare_atoms();
-  void real_pairs();
-  void image_pairs();
-  Side side_of(int j) const;
-  bool image_of(int j, const Image &img, Side &s) const;
-  void one_sided(int a, const Side &b, double sign, const SPHExlo_NS::MirrorPlane *wall);
-  double viscosity(const Side &a, const Side &b, double vdotr, double rsq,
-                   double &compression) const;
+  template <SPHExlo_NS::KernelType K, int TERMS> void real_pairs_rz();
+  template <SPHExlo_NS::KernelType K, int TERMS> void image_pairs();
+  SPHExlo_NS::PairSide side_rz(int j) const;
+  template <SPHExlo_NS::KernelType K, int TERMS>
+  void one_sided(int a, int j, const Image &img, double buffer[3][6]);
   void finish_rates_rz();
   void grow_rz_arrays();
 };

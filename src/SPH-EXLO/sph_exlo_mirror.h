@@ -16,6 +16,8 @@
 #ifndef SPH_EXLO_MIRROR_H
 #define SPH_EXLO_MIRROR_H
 
+#include <vector>
+
 namespace SPHExlo_NS {
 
 struct MirrorPlane {
@@ -67,6 +69,19 @@ struct MirrorPlane {
       sm[5] = -s[5];
     }
   }
+};
+
+// Whatever provides mirror planes (fix wall/sph/exlo, or a wall of another shape later).
+// The pair styles find every such fix through Fix::extract("sph/exlo:mirror_planes"),
+// which returns a pointer to this interface, and ask it for its planes before every
+// force evaluation.
+class MirrorSource {
+ public:
+  // the planes at the current time, with their force accumulators cleared
+  virtual void append_planes(std::vector<MirrorPlane> &planes) = 0;
+
+ protected:
+  ~MirrorSource() = default;    // never deleted through this interface
 };
 
 }    // namespace SPHExlo_NS

@@ -34,7 +34,10 @@ namespace State {
     RHO_END = 40,    // density and energy at the end of the last step: a change between
     ENERGY_END = 41, // runs (from Python) invalidates the stored rates like V_END
     DAMAGE = 42,     // 0 intact, 1 failed (no tension, no deviatoric stress)
-    NCOLUMNS = 43
+    PRESSURE = 43,   // pressure of the EOS at the current density and energy, zero in
+                     // tension once failed: what the pair style and the output use
+    SOUND_SPEED = 44,  // bulk sound speed of the EOS at the same state
+    NCOLUMNS = 45
   };
   // number of leading columns documented as per-atom output of the fix
   constexpr int NPUBLIC = 9;

@@ -3,7 +3,8 @@
    This software is distributed under the GNU General Public License.
 ------------------------------------------------------------------------- */
 
-// Contact between bodies for pair style sph/exlo (keyword contact).
+// Contact between bodies for pair style sph/exlo (keyword contact): a class owned by
+// the pair style, created by the keyword.
 //
 // A body is the set of atoms of one atom type or of one molecule ID. The SPH sums
 // (density, stress, viscosity, velocity gradient, XSPH, gradient correction, wall
@@ -56,7 +57,7 @@
 // with newton on or off like the rest; it keeps no state (bodies are atom types or
 // molecule IDs, both in restart files) and needs no communication beyond the forces.
 
-#include "pair_sph_exlo.h"
+#include "sph_exlo_contact.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -64,6 +65,7 @@
 #include "force.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "pair.h"
 
 #include "sph_exlo_args.h"
 
@@ -76,7 +78,9 @@ using namespace SPHExlo_NS;
    contact type|molecule [stiffness s]: returns the index of the next keyword
 ------------------------------------------------------------------------- */
 
-int PairSPHExlo::contact_settings(int narg, char **arg, int iarg)
+SPHExloContact::SPHExloContact(LAMMPS *lmp, Pair *owner) : Pointers(lmp), pair(owner) {}
+
+int SPHExloContact::settings(int narg, char **arg, int iarg)
 {
   const std::string cmd = "pair_style sph/exlo contact";
   if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, cmd, error);
@@ -108,13 +112,13 @@ int PairSPHExlo::contact_settings(int narg, char **arg, int iarg)
    per-type contact radius and per-type-pair stiffness from the materials
 ------------------------------------------------------------------------- */
 
-void PairSPHExlo::init_contact()
+void SPHExloContact::init(const MaterialTable &materials, double h)
 {
   partition_build = -1;    // reorder the next neighbour list in any case
+  support_sq = 4.0 * h * h;
   contact_radius.clear();
   contact_k.clear();
   contact_wmax.clear();
-  if (contact_body == CONTACT_OFF) return;
   const std::string cmd = "pair_style sph/exlo contact";
   if (contact_body == CONTACT_MOLECULE && !atom->molecule_flag)
     error->all(FLERR, "{}: molecule needs an atom style with molecule IDs, but atom_style is {}",
@@ -128,16 +132,16 @@ void PairSPHExlo::init_contact()
   std::vector<double> bulk(n + 1, 0.0);
   contact_radius.assign(n + 1, 0.0);
   for (int t = 1; t <= n; t++) {
-    const Material &mat = material(t);
+    const Material &mat = materials.of_type(t);
     bulk[t] = mat.rho0 * mat.eos->sound_speed_sq(mat.rho0, 0.0);
     if (!(bulk[t] > 0.0))
       error->all(FLERR, "{}: material {} (atom type {}) has no bulk modulus at its reference "
                  "state", cmd, mat.name, t);
     contact_radius[t] = 0.5 * std::pow(atom->mass[t] / mat.rho0, 1.0 / dim);
     // the contact must be found in the neighbour list of the SPH sums (cutoff 2h)
-    if (2.0 * contact_radius[t] > 2.0 * h_input)
+    if (2.0 * contact_radius[t] > 2.0 * h)
       error->all(FLERR, "{}: the particle spacing {} of atom type {} is larger than the kernel "
-                 "support 2h = {}", cmd, 2.0 * contact_radius[t], t, 2.0 * h_input);
+                 "support 2h = {}", cmd, 2.0 * contact_radius[t], t, 2.0 * h);
   }
   contact_k.assign((n + 1) * (n + 1), 0.0);
   contact_wmax.assign((n + 1) * (n + 1), 0.0);
@@ -160,16 +164,11 @@ void PairSPHExlo::init_contact()
    neighbour list is reordered if it was rebuilt since the last evaluation
 ------------------------------------------------------------------------- */
 
-void PairSPHExlo::prepare_bodies()
+void SPHExloContact::prepare(NeighList *list)
 {
-  body = nullptr;
-  same_body = nullptr;
   contact_energy_local = 0.0;
-  if (contact_body == CONTACT_OFF) return;
-  if (neighbor->ncalls != partition_build || list != partition_list) partition_neighbours();
+  if (neighbor->ncalls != partition_build || list != partition_list) partition_neighbours(list);
   contact_omega.assign(atom->nlocal, 0.0);
-  body = body_ids.data();
-  same_body = same_body_count.data();
 }
 
 /* ----------------------------------------------------------------------
@@ -178,7 +177,7 @@ void PairSPHExlo::prepare_bodies()
    neighbour list reordered in place: same body first, in their original order
 ------------------------------------------------------------------------- */
 
-void PairSPHExlo::partition_neighbours()
+void SPHExloContact::partition_neighbours(NeighList *list)
 {
   const int nall = atom->nlocal + atom->nghost;
   body_ids.resize(nall);
@@ -216,7 +215,7 @@ void PairSPHExlo::partition_neighbours()
    the contact forces between particles of different bodies
 ------------------------------------------------------------------------- */
 
-void PairSPHExlo::contact_pairs()
+void SPHExloContact::compute(NeighList *list, double *support_count)
 {
   double **x = atom->x;
   double **f = atom->f;
@@ -225,7 +224,6 @@ void PairSPHExlo::contact_pairs()
   const int newton_pair = force->newton_pair;
   const int ntp1 = atom->ntypes + 1;
   const bool plane = domain->dimension == 2;
-  const double support_sq = 4.0 * kern.h * kern.h;
   double *omega = contact_omega.data();
   double energy = 0.0;
 
@@ -241,7 +239,7 @@ void PairSPHExlo::contact_pairs()
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     // the neighbours of other bodies follow those of i's own body
-    for (int jj = same_body[i]; jj < jnum; jj++) {
+    for (int jj = same_body_count[i]; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
       const double rc = ri + contact_radius[jtype];
@@ -277,7 +275,7 @@ void PairSPHExlo::contact_pairs()
       } else {
         energy += 0.5 * u;    // the rank that owns j counts the other half
       }
-      if (evflag) ev_tally(i, j, nlocal, newton_pair, u, 0.0, fpair, dx, dy, dz);
+      if (pair->evflag) pair->ev_tally(i, j, nlocal, newton_pair, u, 0.0, fpair, dx, dy, dz);
     }
   }
   contact_energy_local = energy;

@@ -1,0 +1,90 @@
+"""Same scenes, two builds of the plugin: do they give the same particles?
+
+    python bench/regression_dumps.py OLD.so NEW.so [--ranks 1 2] [--cases taylor-3d ...]
+
+Runs every example scene with each plugin (the LAMMPS executable of the lammps wheel with
+`plugin load`, so the installed plugin is not picked up), writes the final state of every
+atom (position, velocity and the nine public columns of fix sph/exlo) sorted by atom ID,
+and reports for each scene and rank count whether the two are bitwise identical, and
+otherwise the largest difference relative to the largest magnitude of that column. A
+refactoring that changes no result shows 0; one that had to change the order of a
+floating-point sum shows round-off grown over the run.
+"""
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+import lammps
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+EXAMPLES = os.path.abspath(os.path.join(HERE, "..", "examples"))
+POTENTIALS = os.path.abspath(os.path.join(HERE, "..", "potentials"))
+
+# scene -> (input, variables); the resolutions of the refactoring acceptance list
+CASES = {
+    "taylor-3d": ("taylor-3d/in.taylor3d", {"refine": "1"}),
+    "taylor-2d": ("taylor-2d/in.taylor2d", {}),
+    "taylor-rz": ("taylor-rz/in.taylor-rz", {"refine": "4"}),
+    "plate-impact": ("plate-impact/in.plate_impact", {}),
+    "contact-rings": ("contact/in.rings", {}),
+    "contact-projectile": ("contact/in.projectile", {}),
+    "hypervelocity": ("hypervelocity/in.hypervelocity", {"layers": "4"}),
+}
+COLUMNS = "x y z vx vy vz f_int[1] f_int[2] f_int[3] f_int[4] f_int[5] f_int[6] f_int[7] f_int[8] f_int[9]"
+
+
+def run(plugin, case, ranks, workdir):
+    path, variables = CASES[case]
+    text = open(os.path.join(EXAMPLES, path)).read().replace("../../potentials/", POTENTIALS + "/")
+    script = os.path.join(workdir, "in.scene")
+    final = os.path.join(workdir, "final.dump")
+    with open(script, "w") as f:
+        f.write(f"plugin load {plugin}\n{text}\n")
+        f.write(f"write_dump all custom {final} id {COLUMNS} modify sort id format float %.17g\n")
+    exe = os.path.join(os.path.dirname(lammps.__file__), "lmp")
+    env = dict(os.environ)
+    env.pop("LAMMPS_PLUGIN_PATH", None)
+    env["LD_LIBRARY_PATH"] = os.path.join(sys.prefix, "lib") + ":" + env.get("LD_LIBRARY_PATH", "")
+    cmd = [exe, "-in", script, "-log", "none", "-screen", "none"]
+    for name, value in variables.items():
+        cmd += ["-var", name, value]
+    if ranks > 1:
+        cmd = [os.path.join(sys.prefix, "bin", "mpirun"), "-np", str(ranks)] + cmd
+    subprocess.run(cmd, cwd=workdir, env=env, check=True)
+    return np.loadtxt(final, skiprows=9)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("old")
+    parser.add_argument("new")
+    parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--cases", nargs="+", default=list(CASES), choices=list(CASES))
+    args = parser.parse_args()
+    worst = 0.0
+    for case in args.cases:
+        for ranks in args.ranks:
+            data = []
+            for plugin in (args.old, args.new):
+                with tempfile.TemporaryDirectory() as workdir:
+                    data.append(run(os.path.abspath(plugin), case, ranks, workdir))
+            a, b = data
+            if a.shape != b.shape or not np.array_equal(a[:, 0], b[:, 0]):
+                print(f"{case:20s} np={ranks}  DIFFERENT ATOMS ({a.shape} vs {b.shape})")
+                worst = np.inf
+                continue
+            scale = np.maximum(np.abs(a).max(axis=0), np.finfo(float).tiny)
+            rel = (np.abs(a - b) / scale)[:, 1:].max()
+            worst = max(worst, rel)
+            verdict = "bitwise identical" if np.array_equal(a, b) else f"max rel diff {rel:.3e}"
+            print(f"{case:20s} np={ranks}  atoms={len(a):6d}  {verdict}", flush=True)
+    print(f"worst relative difference: {worst:.3e}")
+
+
+if __name__ == "__main__":
+    main()

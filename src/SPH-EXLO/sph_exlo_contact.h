@@ -1,0 +1,58 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPH-EXLO: contact between bodies, owned by pair style sph/exlo
+------------------------------------------------------------------------- */
+
+#ifndef LMP_SPH_EXLO_CONTACT_H
+#define LMP_SPH_EXLO_CONTACT_H
+
+#include "pointers.h"
+
+#include "sph_exlo_interface.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Hertz contact between particles of different bodies (atom types or molecule IDs),
+// and the reordering of the neighbour lists that keeps the SPH sums inside each body
+// (sph_exlo_contact.cpp). Created by the contact keyword of the pair style.
+class SPHExloContact : protected Pointers {
+ public:
+  SPHExloContact(class LAMMPS *, class Pair *owner);
+
+  // contact type|molecule [stiffness s] at arg[iarg]; returns the next keyword's index
+  int settings(int narg, char **arg, int iarg);
+  void init(const SPHExlo_NS::MaterialTable &materials, double h);
+  // before every evaluation: the list is reordered if it was rebuilt since the last one
+  void prepare(class NeighList *list);
+  // per local atom: how many of its neighbours, listed first, belong to its own body
+  const int *same_body_counts() const { return same_body_count.data(); }
+  // the contact forces; marks atoms near another body as not isolated
+  void compute(class NeighList *list, double *support_count);
+  double energy() const { return contact_energy_local; }
+  // per local atom: the bound on the frequency sqrt(k/m_reduced) of the contacts it may
+  // reach within a step
+  double *frequency() { return contact_omega.data(); }
+
+ private:
+  class Pair *pair;    // for the energy and virial tallies
+  enum ContactBody { CONTACT_TYPE, CONTACT_MOLECULE };
+  int contact_body = CONTACT_TYPE;
+  double contact_stiffness = 1.0;       // factor on the stiffness taken from the materials
+  double support_sq = 0.0;              // (2h)^2
+  std::vector<tagint> body_ids;         // body id of each local and ghost atom
+  std::vector<int> same_body_count;
+  bigint partition_build = -1;          // neighbor->ncalls of the reordered list
+  class NeighList *partition_list = nullptr;
+  std::vector<double> contact_omega;    // per local atom, for the time step
+  std::vector<double> contact_radius;   // per type: half the particle spacing
+  std::vector<double> contact_k;        // per type pair: stiffness prefactor, flattened
+  std::vector<double> contact_wmax;     // per type pair: contact frequency at full overlap
+  double contact_energy_local = 0.0;
+
+  void partition_neighbours(class NeighList *list);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

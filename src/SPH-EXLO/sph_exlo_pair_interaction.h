@@ -1,0 +1,177 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPH-EXLO: the equations of one SPH pair interaction
+------------------------------------------------------------------------- */
+
+// One routine over plain values gives what neighbour b induces in particle a, per unit
+// mass of b: the kernel gradient, the stress bracket with the viscosity, the force, the
+// work and viscous heating of the energy equation, the continuity term, and the
+// weights of the velocity gradient, XSPH and the hoop factor. Every pair loop calls it:
+// real pairs, wall mirrors, and in axisymmetry the images across the axis. It is a
+// template on the geometry, on the terms switched on (so a term that is off costs
+// nothing) and on the viscosity model and kernel, so that it inlines into the loop.
+//
+// Cartesian (Monaghan 2005, Rep. Prog. Phys. 68, 1703; Libersky et al. 1993,
+// J. Comput. Phys. 109, 67), with A = sigma/rho^2 formed once per atom:
+//   acc   = (A_a + A_b - Pi I) . grad_a W_ab           (symmetric form)
+//         = ((S_a + S_b - (p_a + p_b + Pi rho_a rho_b) I) / (rho_a rho_b)) . grad_a W_ab
+//                                                      (average form)
+//   ework = 1/2 (p_a/rho_a^2 + p_b/rho_b^2 + Pi) (v_a - v_b) . grad_a W_ab
+// Axisymmetric (pair_sph_exlo_rz.cpp): A = sigma/(rho eta) in the meridian plane, the
+// bracket of a enters with the sign of the image's mass (-1 across the axis), and the
+// pressure work comes from the trace of L, so ework is the viscous heating alone.
+
+#ifndef SPH_EXLO_PAIR_INTERACTION_H
+#define SPH_EXLO_PAIR_INTERACTION_H
+
+#include "sph_exlo_kernel.h"
+#include "sph_exlo_tensor.h"
+
+#include <cmath>
+
+namespace SPHExlo_NS {
+
+// terms of the pair equations, switched at compile time
+enum PairTerm {
+  TERM_ART_STRESS = 1,     // Monaghan/Gray artificial stress
+  TERM_STRENGTH = 2,       // velocity gradient sums (deviatoric strength or correction)
+  TERM_XSPH = 4,           // XSPH velocity smoothing
+  TERM_CORRECTION = 8,     // moment matrix of the Randles-Libersky correction
+  TERM_AVERAGE = 16,       // momentum form (sigma_a + sigma_b)/(rho_a rho_b)
+  TERM_PAIRWISE = 32       // symmetric form with sigma/rho^2 formed per pair, from the
+                           // deviator and pressure of each side (wall mirrors, whose
+                           // reflected deviator is itself formed per pair)
+};
+
+struct Cartesian {
+  static constexpr int DIM = 3;    // plane strain runs in 3 components with z = 0
+  static constexpr bool AXISYMMETRIC = false;
+};
+struct Axisymmetric {
+  static constexpr int DIM = 2;    // x = r, y = z
+  static constexpr bool AXISYMMETRIC = true;
+};
+
+// one side of an interaction, as plain values
+struct PairSide {
+  const double *x, *v;    // position and velocity
+  double d;               // density of the mean in the viscosity and XSPH: rho (eta in rz)
+  double c;               // sound speed
+  const double *A;        // bracket, Voigt: sigma/rho^2, S (average and pairwise forms),
+                          // sigma/(rho eta) (rz)
+  double pr;              // p/rho^2, p (average and pairwise forms), unused in rz
+  const double *R;        // artificial stress, with TERM_ART_STRESS only
+};
+
+// what b induces in a, per unit mass of b
+struct PairRates {
+  double g[3];            // grad_a W_ab
+  double dv[3];           // v_a - v_b
+  double vdotg;           // continuity term (v_a - v_b) . grad_a W_ab
+  double acc[3];          // acceleration per unit mass of b
+  double ework;           // energy rate per unit mass of b
+  double pi;              // viscous term Pi_ab of the bracket
+  double compression;     // -mu of the viscosity for approaching pairs, else 0
+  double wx;              // XSPH weight 2 W_ab / (d_a + d_b), with TERM_XSPH only
+};
+
+// sign: sign of the mass of an image across the axis (rz), 1 otherwise; art_scale:
+// 1/W(dp) of the type pair and art_power the exponent n of the artificial stress
+template <class Geometry, int TERMS, class Viscosity, KernelType K>
+inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, const PairSide &a,
+                             const PairSide &b, const double *del, double rsq, double sign,
+                             double art_scale, int art_power, PairRates &r)
+{
+  constexpr bool ART = (TERMS & TERM_ART_STRESS) != 0;
+  constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
+  constexpr bool AVERAGE = (TERMS & TERM_AVERAGE) != 0;
+  constexpr bool PAIRWISE = (TERMS & TERM_PAIRWISE) != 0;
+  constexpr bool RZ = Geometry::AXISYMMETRIC;
+
+  const double dist = std::sqrt(rsq);
+  const double gw = kern.dw_over_r_as<K>(dist);
+  r.g[0] = gw * del[0];
+  r.g[1] = gw * del[1];
+  r.dv[0] = a.v[0] - b.v[0];
+  r.dv[1] = a.v[1] - b.v[1];
+  double vdotr;
+  if constexpr (RZ) {
+    r.vdotg = r.dv[0] * r.g[0] + r.dv[1] * r.g[1];
+    vdotr = r.dv[0] * del[0] + r.dv[1] * del[1];
+  } else {
+    r.g[2] = gw * del[2];
+    r.dv[2] = a.v[2] - b.v[2];
+    r.vdotg = r.dv[0] * r.g[0] + r.dv[1] * r.g[1] + r.dv[2] * r.g[2];
+    vdotr = r.dv[0] * del[0] + r.dv[1] * del[1] + r.dv[2] * del[2];
+  }
+  const double pi = viscosity.pi(vdotr, rsq, a.c + b.c, a.d + b.d, r.compression);
+  r.pi = pi;
+  const double gx = r.g[0], gy = r.g[1];
+
+  if constexpr (RZ) {
+    const double bxx = sign * a.A[XX] + b.A[XX] - pi, byy = sign * a.A[YY] + b.A[YY] - pi;
+    const double bxy = sign * a.A[XY] + b.A[XY];
+    r.acc[0] = bxx * gx + bxy * gy;
+    r.acc[1] = bxy * gx + byy * gy;
+    r.ework = 0.5 * pi * r.vdotg;
+  } else {
+    const double gz = r.g[2];
+    double axx, ayy, azz, axy, axz, ayz;
+    if constexpr (AVERAGE) {
+      const double inv = 1.0 / (a.d * b.d);
+      const double iso = (a.pr + b.pr) * inv + pi;
+      axx = (a.A[XX] + b.A[XX]) * inv - iso;
+      ayy = (a.A[YY] + b.A[YY]) * inv - iso;
+      azz = (a.A[ZZ] + b.A[ZZ]) * inv - iso;
+      axy = (a.A[XY] + b.A[XY]) * inv;
+      axz = (a.A[XZ] + b.A[XZ]) * inv;
+      ayz = (a.A[YZ] + b.A[YZ]) * inv;
+      r.ework = 0.5 * iso * r.vdotg;
+    } else if constexpr (PAIRWISE) {
+      const double inva = 1.0 / (a.d * a.d), invb = 1.0 / (b.d * b.d);
+      const double iso = a.pr * inva + b.pr * invb + pi;
+      axx = a.A[XX] * inva + b.A[XX] * invb - iso;
+      ayy = a.A[YY] * inva + b.A[YY] * invb - iso;
+      azz = a.A[ZZ] * inva + b.A[ZZ] * invb - iso;
+      axy = a.A[XY] * inva + b.A[XY] * invb;
+      axz = a.A[XZ] * inva + b.A[XZ] * invb;
+      ayz = a.A[YZ] * inva + b.A[YZ] * invb;
+      r.ework = 0.5 * iso * r.vdotg;
+    } else {
+      axx = a.A[XX] + b.A[XX] - pi;
+      ayy = a.A[YY] + b.A[YY] - pi;
+      azz = a.A[ZZ] + b.A[ZZ] - pi;
+      axy = a.A[XY] + b.A[XY];
+      axz = a.A[XZ] + b.A[XZ];
+      ayz = a.A[YZ] + b.A[YZ];
+      r.ework = 0.5 * (a.pr + b.pr + pi) * r.vdotg;
+    }
+    r.acc[0] = axx * gx + axy * gy + axz * gz;
+    r.acc[1] = axy * gx + ayy * gy + ayz * gz;
+    r.acc[2] = axz * gx + ayz * gy + azz * gz;
+
+    if constexpr (ART) {
+      // (R_a + R_b) (W/W(dp))^n; its work enters the energy equation like that of the
+      // pressure, so total energy stays conserved
+      const double f = kern.w_as<K>(dist) * art_scale;
+      double fn = f;
+      for (int k = 1; k < art_power; k++) fn *= f;
+      const double *Ra = a.R, *Rb = b.R;
+      const double txx = (Ra[XX] + Rb[XX]) * fn, tyy = (Ra[YY] + Rb[YY]) * fn;
+      const double tzz = (Ra[ZZ] + Rb[ZZ]) * fn, txy = (Ra[XY] + Rb[XY]) * fn;
+      const double txz = (Ra[XZ] + Rb[XZ]) * fn, tyz = (Ra[YZ] + Rb[YZ]) * fn;
+      const double tx = txx * gx + txy * gy + txz * gz;
+      const double ty = txy * gx + tyy * gy + tyz * gz;
+      const double tz = txz * gx + tyz * gy + tzz * gz;
+      r.acc[0] += tx;
+      r.acc[1] += ty;
+      r.acc[2] += tz;
+      r.ework -= 0.5 * (r.dv[0] * tx + r.dv[1] * ty + r.dv[2] * tz);
+    }
+  }
+  // Monaghan's XSPH: sum_j m_j / dbar_ij (v_j - v_i) W_ij
+  if constexpr (XSPH) r.wx = kern.w_as<K>(dist) * 2.0 / (a.d + b.d);
+}
+
+}    // namespace SPHExlo_NS
+
+#endif
