@@ -53,21 +53,9 @@ FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
           error->all(FLERR, "{}: wall {} given twice", cmd, key);
       walls.push_back(w);
     } else if (key == "slip") {
-      const std::string value = arg[iarg + 1];
-      if (value == "free")
-        noslip = 0;
-      else if (value == "no")
-        noslip = 1;
-      else
-        error->all(FLERR, "{}: slip must be free or no, got {}", cmd, value);
+      noslip = choice_arg(error, cmd, key, arg[iarg + 1], {"free", "no"});
     } else if (key == "contact") {
-      const std::string value = arg[iarg + 1];
-      if (value == "unilateral")
-        bonded = 0;
-      else if (value == "bonded")
-        bonded = 1;
-      else
-        error->all(FLERR, "{}: contact must be unilateral or bonded, got {}", cmd, value);
+      bonded = choice_arg(error, cmd, key, arg[iarg + 1], {"unilateral", "bonded"});
     } else if (key == "velocity") {
       velocity = numeric_arg(error, cmd, key, arg[iarg + 1]);
     } else {

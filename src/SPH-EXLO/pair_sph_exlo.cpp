@@ -40,6 +40,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <iterator>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace SPHExlo_NS;
@@ -116,6 +118,7 @@ void PairSPHExlo::allocate()
 
 void PairSPHExlo::settings(int narg, char **arg)
 {
+  const std::string cmd = "pair_style sph/exlo";
   if (narg < 1) utils::missing_cmd_args(FLERR, "pair_style sph/exlo", error);
   h_input = numeric_arg(error, "pair_style sph/exlo", "h", arg[0]);
   if (!(h_input > 0.0))
@@ -173,40 +176,20 @@ void PairSPHExlo::settings(int narg, char **arg)
       if (!viscosity_from_name(value, viscosity_type))
         error->all(FLERR, "pair_style sph/exlo: unknown viscosity {} (use monaghan)", value);
     } else if (key == "alpha") {
-      alpha = numeric_arg(error, "pair_style sph/exlo", key, value);
-      if (alpha < 0.0) error->all(FLERR, "pair_style sph/exlo: alpha must be >= 0, got {}", value);
+      alpha = bounded_arg(error, cmd, key, value, 0.0, true);
     } else if (key == "beta") {
-      beta = numeric_arg(error, "pair_style sph/exlo", key, value);
-      if (beta < 0.0) error->all(FLERR, "pair_style sph/exlo: beta must be >= 0, got {}", value);
+      beta = bounded_arg(error, cmd, key, value, 0.0, true);
     } else if (key == "eta") {
-      const double eta = numeric_arg(error, "pair_style sph/exlo", key, value);
-      if (!(eta > 0.0)) error->all(FLERR, "pair_style sph/exlo: eta must be > 0, got {}", value);
+      const double eta = bounded_arg(error, cmd, key, value, 0.0, false);
       eta2 = eta * eta;
     } else if (key == "density") {
-      if (value == "continuity")
-        density_summation = false;
-      else if (value == "summation")
-        density_summation = true;
-      else
-        error->all(FLERR, "pair_style sph/exlo: density must be continuity or summation, got {}",
-                   value);
+      density_summation = choice_arg(error, cmd, key, value, {"continuity", "summation"}) == 1;
     } else if (key == "isolated") {
-      if (value == "error")
-        isolated_policy = ISOLATED_ERROR;
-      else if (value == "free")
-        isolated_policy = ISOLATED_FREE;
-      else
-        error->all(FLERR, "pair_style sph/exlo: isolated must be error or free, got {}", value);
+      isolated_policy = choice_arg(error, cmd, key, value, {"error", "free"}) == 0 ? ISOLATED_ERROR : ISOLATED_FREE;
     } else if (key == "correction") {
       correction = utils::logical(FLERR, value, false, lmp);
     } else if (key == "momentum") {
-      if (value == "symmetric")
-        momentum_form = SYMMETRIC;
-      else if (value == "average")
-        momentum_form = AVERAGE;
-      else
-        error->all(FLERR, "pair_style sph/exlo: momentum must be symmetric or average, got {}",
-                   value);
+      momentum_form = choice_arg(error, cmd, key, value, {"symmetric", "average"}) == 0 ? SYMMETRIC : AVERAGE;
     } else {
       error->all(FLERR, "pair_style sph/exlo: unknown keyword {}", key);
     }
@@ -462,35 +445,27 @@ int PairSPHExlo::term_flags() const
   return flags;
 }
 
+// every combination of terms a run can ask for: correction needs the velocity gradient
+// and the symmetric form; the average form always sums the velocity gradient
+static constexpr int TERM_SETS[] = {0, 1, 2, 3, 4, 5, 6, 7, 10, 11, 14, 15, 18, 19, 22, 23};
+
+// f(integral_constant<I>) for I = 0, 1, ... until one returns true
+template <class F, int... I> static bool any_index(F &&f, std::integer_sequence<int, I...>)
+{
+  return (f(std::integral_constant<int, I>()) || ...);
+}
+
 template <KernelType K> void PairSPHExlo::dispatch_pairs(int flags)
 {
-  // every combination a run can ask for: correction needs the velocity gradient and
-  // the symmetric form; the average form always sums the velocity gradient
-  auto run = [this](auto terms) {
-    constexpr int T = decltype(terms)::value;
+  auto run = [&](auto index) {
+    constexpr int T = TERM_SETS[decltype(index)::value];
+    if (flags != T) return false;
     real_pairs<K, T>();
     if (!walls.empty()) mirror_pairs<K, T>();
+    return true;
   };
-  switch (flags) {
-    case 0: run(std::integral_constant<int, 0>()); break;
-    case 1: run(std::integral_constant<int, 1>()); break;
-    case 2: run(std::integral_constant<int, 2>()); break;
-    case 3: run(std::integral_constant<int, 3>()); break;
-    case 4: run(std::integral_constant<int, 4>()); break;
-    case 5: run(std::integral_constant<int, 5>()); break;
-    case 6: run(std::integral_constant<int, 6>()); break;
-    case 7: run(std::integral_constant<int, 7>()); break;
-    case 10: run(std::integral_constant<int, 10>()); break;
-    case 11: run(std::integral_constant<int, 11>()); break;
-    case 14: run(std::integral_constant<int, 14>()); break;
-    case 15: run(std::integral_constant<int, 15>()); break;
-    case 18: run(std::integral_constant<int, 18>()); break;
-    case 19: run(std::integral_constant<int, 19>()); break;
-    case 22: run(std::integral_constant<int, 22>()); break;
-    case 23: run(std::integral_constant<int, 23>()); break;
-    default:
-      error->all(FLERR, "pair_style sph/exlo: no pair loop for the term set {}", flags);
-  }
+  const bool done = any_index(run, std::make_integer_sequence<int, std::size(TERM_SETS)>());
+  if (!done) error->all(FLERR, "pair_style sph/exlo: no pair loop for the term set {}", flags);
 }
 
 /* ----------------------------------------------------------------------
@@ -657,34 +632,17 @@ template <KernelType K, int TERMS> void PairSPHExlo::real_pairs()
       const double mj = rmass ? rmass[j] : mass[type[j]];
       const double mm = mi * mj;
       const double fx = mm * r.acc[0], fy = mm * r.acc[1], fz = mm * r.acc[2];
-      const double gx = r.g[0], gy = r.g[1], gz = r.g[2];
-      const double dvx = r.dv[0], dvy = r.dv[1], dvz = r.dv[2];
       fxi += fx;
       fyi += fy;
       fzi += fz;
       drhoi += mj * r.vdotg;
       dei += mj * r.ework;
-      if (STRENGTH) {
-        // (v_j - v_i) x grad_i W, weighted by the neighbour's mass
-        const double lwj = AVERAGE ? mj / density[j] : mj;
-        const double wdx = lwj * dvx, wdy = lwj * dvy, wdz = lwj * dvz;
-        Li[0] -= wdx * gx; Li[1] -= wdx * gy; Li[2] -= wdx * gz;
-        Li[3] -= wdy * gx; Li[4] -= wdy * gy; Li[5] -= wdy * gz;
-        Li[6] -= wdz * gx; Li[7] -= wdz * gy; Li[8] -= wdz * gz;
-      }
-      if (CORRECT) {
-        // (x_j - x_i) x grad_i W, the moment matrix of the gradient correction
-        const double mdx = mj * del[0], mdy = mj * del[1], mdz = mj * del[2];
-        Mi[0] -= mdx * gx; Mi[1] -= mdx * gy; Mi[2] -= mdx * gz;
-        Mi[3] -= mdy * gx; Mi[4] -= mdy * gy; Mi[5] -= mdy * gz;
-        Mi[6] -= mdz * gx; Mi[7] -= mdz * gy; Mi[8] -= mdz * gz;
-      }
-      if (XSPH) {
-        const double wi = mj * r.wx;
-        xsi[0] -= wi * dvx;
-        xsi[1] -= wi * dvy;
-        xsi[2] -= wi * dvz;
-      }
+      // (v_j - v_i) x grad_i W weighted by the neighbour's mass, and (x_j - x_i) x grad_i W,
+      // the moment matrix of the gradient correction
+      if (STRENGTH) subtract_outer<3>(Li, AVERAGE ? mj / density[j] : mj, r.dv, r.g);
+      if (CORRECT) subtract_outer<3>(Mi, mj, del, r.g);
+      if (XSPH)
+        for (int k = 0; k < 3; k++) xsi[k] -= mj * r.wx * r.dv[k];
 
       if (newton_pair || j < nlocal) {
         // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
@@ -693,26 +651,10 @@ template <KernelType K, int TERMS> void PairSPHExlo::real_pairs()
         f[j][2] -= fz;
         drho[j] += mi * r.vdotg;
         denergy[j] += mi * r.ework;
-        if (STRENGTH) {
-          double *Lj = vgrad[j];
-          const double udx = lwi * dvx, udy = lwi * dvy, udz = lwi * dvz;
-          Lj[0] -= udx * gx; Lj[1] -= udx * gy; Lj[2] -= udx * gz;
-          Lj[3] -= udy * gx; Lj[4] -= udy * gy; Lj[5] -= udy * gz;
-          Lj[6] -= udz * gx; Lj[7] -= udz * gy; Lj[8] -= udz * gz;
-        }
-        if (CORRECT) {
-          double *Mj = kmat[j];
-          const double ndx = mi * del[0], ndy = mi * del[1], ndz = mi * del[2];
-          Mj[0] -= ndx * gx; Mj[1] -= ndx * gy; Mj[2] -= ndx * gz;
-          Mj[3] -= ndy * gx; Mj[4] -= ndy * gy; Mj[5] -= ndy * gz;
-          Mj[6] -= ndz * gx; Mj[7] -= ndz * gy; Mj[8] -= ndz * gz;
-        }
-        if (XSPH) {
-          const double wj = mi * r.wx;
-          xsph[j][0] += wj * dvx;
-          xsph[j][1] += wj * dvy;
-          xsph[j][2] += wj * dvz;
-        }
+        if (STRENGTH) subtract_outer<3>(vgrad[j], lwi, r.dv, r.g);
+        if (CORRECT) subtract_outer<3>(kmat[j], mi, del, r.g);
+        if (XSPH)
+          for (int k = 0; k < 3; k++) xsph[j][k] += mi * r.wx * r.dv[k];
       }
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, del[0], del[1], del[2]);
     }
@@ -796,16 +738,10 @@ template <KernelType K, int TERMS_REAL> void PairSPHExlo::mirror_pairs()
       }
       drho[i] += mj * r.vdotg;
       denergy[i] += mj * r.ework;
-      if (STRENGTH) {
-        const double lw = AVERAGE ? mj / density[j] : mj;
-        for (int p = 0; p < 3; p++)
-          for (int q = 0; q < 3; q++) vgrad[i][3 * p + q] -= lw * r.dv[p] * r.g[q];
-      }
+      if (STRENGTH) subtract_outer<3>(vgrad[i], AVERAGE ? mj / density[j] : mj, r.dv, r.g);
       if (r.compression > mu_max[i]) mu_max[i] = r.compression;
       support_count[i] += 1.0;
-      if (CORRECT)
-        for (int p = 0; p < 3; p++)
-          for (int q = 0; q < 3; q++) kmat[i][3 * p + q] -= mj * del[p] * r.g[q];
+      if (CORRECT) subtract_outer<3>(kmat[i], mj, del, r.g);
       if (XSPH)
         for (int d = 0; d < 3; d++) xsph[i][d] -= mj * r.wx * r.dv[d];
     };

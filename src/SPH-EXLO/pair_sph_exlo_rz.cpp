@@ -305,37 +305,25 @@ template <KernelType K, int TERMS> void PairSPHExloRZ::real_pairs_rz()
       const double mi = rmass[i], mj = rmass[j];
       const double mm = mi * mj;
       const double fx = mm * r.acc[0], fy = mm * r.acc[1];
-      const double gx = r.g[0], gy = r.g[1], dvx = r.dv[0], dvy = r.dv[1];
+      const double gx = r.g[0];
 
       f[i][0] += fx;
       f[i][1] += fy;
       denergy[i] += mj * r.ework;
-      double *Li = vgrad[i];
-      Li[0] -= mj * dvx * gx;
-      Li[1] -= mj * dvx * gy;
-      Li[3] -= mj * dvy * gx;
-      Li[4] -= mj * dvy * gy;
+      subtract_outer<2>(vgrad[i], mj, r.dv, r.g);
       const double dk = gx * (1.0 / a.d - 1.0 / eta[j]);
       kappa[i] += mj * dk;
-      if (XSPH) {
-        xsph[i][0] -= mj * r.wx * dvx;
-        xsph[i][1] -= mj * r.wx * dvy;
-      }
+      if (XSPH)
+        for (int k = 0; k < 2; k++) xsph[i][k] -= mj * r.wx * r.dv[k];
       if (newton_pair || j < nlocal) {
         // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
         f[j][0] -= fx;
         f[j][1] -= fy;
         denergy[j] += mi * r.ework;
-        double *Lj = vgrad[j];
-        Lj[0] -= mi * dvx * gx;
-        Lj[1] -= mi * dvx * gy;
-        Lj[3] -= mi * dvy * gx;
-        Lj[4] -= mi * dvy * gy;
+        subtract_outer<2>(vgrad[j], mi, r.dv, r.g);
         kappa[j] += mi * dk;
-        if (XSPH) {
-          xsph[j][0] += mi * r.wx * dvx;
-          xsph[j][1] += mi * r.wx * dvy;
-        }
+        if (XSPH)
+          for (int k = 0; k < 2; k++) xsph[j][k] += mi * r.wx * r.dv[k];
       }
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, del[0], del[1], 0.0);
     }
@@ -398,17 +386,10 @@ void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, double buf[3][6])
     img.wall->force[1] -= fy;
   }
   denergy[ia] += mb * 0.5 * r.pi * r.vdotg;    // r.ework, in this loop's order
-  const double ms = sign * mb;
-  double *L = vgrad[ia];
-  L[0] -= ms * r.dv[0] * r.g[0];
-  L[1] -= ms * r.dv[0] * r.g[1];
-  L[3] -= ms * r.dv[1] * r.g[0];
-  L[4] -= ms * r.dv[1] * r.g[1];
+  subtract_outer<2>(vgrad[ia], sign * mb, r.dv, r.g);
   kappa[ia] += mb * r.g[0] * (sign / eta[ia] - 1.0 / eta[j]);
-  if (XSPH) {
-    xsph[ia][0] -= mb * r.wx * r.dv[0];
-    xsph[ia][1] -= mb * r.wx * r.dv[1];
-  }
+  if (XSPH)
+    for (int k = 0; k < 2; k++) xsph[ia][k] -= mb * r.wx * r.dv[k];
 }
 
 /* ----------------------------------------------------------------------

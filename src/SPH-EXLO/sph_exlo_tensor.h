@@ -41,6 +41,16 @@ inline double contract(const double *a, const double *b)
       2.0 * (a[XY] * b[XY] + a[XZ] * b[XZ] + a[YZ] * b[YZ]);
 }
 
+// M_pq -= (w a_p) b_q for p, q < N, M row-major 3x3: the kernel sums of the velocity
+// gradient and of the moment matrix
+template <int N> inline void subtract_outer(double *M, double w, const double *a, const double *b)
+{
+  for (int p = 0; p < N; p++) {
+    const double wa = w * a[p];
+    for (int q = 0; q < N; q++) M[3 * p + q] -= wa * b[q];
+  }
+}
+
 // strain rate (symmetric part) of a velocity gradient
 inline void strain_rate(const double L[3][3], double *d)
 {
