@@ -406,17 +406,7 @@ void PairSPHExlo::compute(int eflag, int vflag)
     }
 
   const int flags = term_flags();
-  switch (kern.type) {
-    case KernelType::CUBIC_SPLINE:
-      dispatch_pairs<KernelType::CUBIC_SPLINE>(flags);
-      break;
-    case KernelType::WENDLAND_C2:
-      dispatch_pairs<KernelType::WENDLAND_C2>(flags);
-      break;
-    case KernelType::WENDLAND_C4:
-      dispatch_pairs<KernelType::WENDLAND_C4>(flags);
-      break;
-  }
+  with_kernel_type(kern.type, [&](auto k) { dispatch_pairs<decltype(k)::value>(flags); });
   if (contact) {
     contact->compute(list, support_count);
     rates.contact_frequency = contact->frequency();
@@ -524,10 +514,7 @@ void PairSPHExlo::sum_density()
 
   for (int i = 0; i < nall; i++) rho_sum[i] = (i < nlocal) ? mass_of(i) * kern.w(0.0) : 0.0;
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     for (const auto &wall : walls)
@@ -596,10 +583,7 @@ template <KernelType K, int TERMS> void PairSPHExlo::real_pairs()
   const int newton_pair = force->newton_pair;
   const double cutoff_sq = 4.0 * kern.h * kern.h;
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -703,10 +687,7 @@ template <KernelType K, int TERMS_REAL> void PairSPHExlo::mirror_pairs()
   const double support = kern.support();
   const double cutoff_sq = support * support;
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
 
   for (const auto &wall : walls) {
     // the mirror of particle j, as seen by particle i

@@ -206,28 +206,18 @@ void PairSPHExloRZ::compute(int eflag, int vflag)
                "add 'ghost yes'");
 
   prepare_atoms();
-  auto run = [this](auto kernel, auto terms) {
-    constexpr KernelType K = decltype(kernel)::value;
-    constexpr int T = decltype(terms)::value;
-    real_pairs_rz<K, T>();
-    image_pairs<K, T>();
-  };
-  using XSPH_OFF = std::integral_constant<int, TERM_STRENGTH>;
-  using XSPH_ON = std::integral_constant<int, TERM_STRENGTH | TERM_XSPH>;
-  switch (kern.type) {
-    case KernelType::CUBIC_SPLINE: {
-      std::integral_constant<KernelType, KernelType::CUBIC_SPLINE> k;
-      xsph_on ? run(k, XSPH_ON()) : run(k, XSPH_OFF());
-    } break;
-    case KernelType::WENDLAND_C2: {
-      std::integral_constant<KernelType, KernelType::WENDLAND_C2> k;
-      xsph_on ? run(k, XSPH_ON()) : run(k, XSPH_OFF());
-    } break;
-    case KernelType::WENDLAND_C4: {
-      std::integral_constant<KernelType, KernelType::WENDLAND_C4> k;
-      xsph_on ? run(k, XSPH_ON()) : run(k, XSPH_OFF());
-    } break;
-  }
+  // the loops specialised on the kernel and on XSPH (the velocity gradient is always
+  // needed: the density rate follows from its trace)
+  with_kernel_type(kern.type, [&](auto k) {
+    constexpr KernelType K = decltype(k)::value;
+    if (xsph_on) {
+      real_pairs_rz<K, TERM_STRENGTH | TERM_XSPH>();
+      image_pairs<K, TERM_STRENGTH | TERM_XSPH>();
+    } else {
+      real_pairs_rz<K, TERM_STRENGTH>();
+      image_pairs<K, TERM_STRENGTH>();
+    }
+  });
   if (force->newton_pair) comm->reverse_comm(this);
   finish_rates_rz();
 
@@ -280,10 +270,7 @@ template <KernelType K, int TERMS> void PairSPHExloRZ::real_pairs_rz()
   const double h = kern.h;
   const double cutoff_sq = 4.0 * h * h;
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -417,10 +404,7 @@ template <KernelType K, int TERMS> void PairSPHExloRZ::image_pairs()
     return true;
   };
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
   double buf[3][6];
   for (const auto &img : images) {
     for (int ii = 0; ii < inum; ii++) {

@@ -68,6 +68,7 @@
 #include "pair.h"
 
 #include "sph_exlo_args.h"
+#include "sph_exlo_pair_interaction.h"
 
 #include <cmath>
 
@@ -187,10 +188,7 @@ void SPHExloContact::partition_neighbours(NeighList *list)
     for (int i = 0; i < nall; i++) body_ids[i] = atom->molecule[i];
   same_body_count.assign(atom->nlocal, 0);
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
   std::vector<int> others;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -227,10 +225,7 @@ void SPHExloContact::compute(NeighList *list, double *support_count)
   double *omega = contact_omega.data();
   double energy = 0.0;
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];

@@ -9,34 +9,40 @@
 
 namespace SPHExlo_NS {
 
+namespace {
+  // the keyword table of the kernels: name, alias, type and the normalisation constants
+  // sigma_d of W = sigma_d / h^d f(q) in 2-D and 3-D (sources in Kernel::Kernel)
+  struct KernelEntry {
+    const char *name, *alias;
+    KernelType type;
+    double sigma2, sigma3;
+  };
+  const KernelEntry kernel_table[] = {
+      {"cubic", "cubic-spline", KernelType::CUBIC_SPLINE, 10.0 / (7.0 * M_PI), 1.0 / M_PI},
+      {"wendland2", "wendland-c2", KernelType::WENDLAND_C2, 7.0 / (4.0 * M_PI), 21.0 / (16.0 * M_PI)},
+      {"wendland4", "wendland-c4", KernelType::WENDLAND_C4, 9.0 / (4.0 * M_PI), 495.0 / (256.0 * M_PI)}};
+
+  const KernelEntry &entry_of(KernelType type)
+  {
+    for (const auto &entry : kernel_table)
+      if (entry.type == type) return entry;
+    return kernel_table[0];    // not reached: every KernelType has a row
+  }
+}    // namespace
+
 bool kernel_from_name(const std::string &name, KernelType &type)
 {
-  if (name == "cubic" || name == "cubic-spline") {
-    type = KernelType::CUBIC_SPLINE;
-    return true;
-  }
-  if (name == "wendland2" || name == "wendland-c2") {
-    type = KernelType::WENDLAND_C2;
-    return true;
-  }
-  if (name == "wendland4" || name == "wendland-c4") {
-    type = KernelType::WENDLAND_C4;
-    return true;
-  }
+  for (const auto &entry : kernel_table)
+    if (name == entry.name || name == entry.alias) {
+      type = entry.type;
+      return true;
+    }
   return false;
 }
 
 const char *kernel_name(KernelType type)
 {
-  switch (type) {
-    case KernelType::CUBIC_SPLINE:
-      return "cubic";
-    case KernelType::WENDLAND_C2:
-      return "wendland2";
-    case KernelType::WENDLAND_C4:
-      return "wendland4";
-  }
-  return "unknown";    // not reached: the switch covers every KernelType
+  return entry_of(type).name;
 }
 
 Kernel::Kernel(KernelType t, int d, double hh) : type(t), dim(d), h(hh)
@@ -56,18 +62,7 @@ Kernel::Kernel(KernelType t, int d, double hh) : type(t), dim(d), h(hh)
   //                              = 8 pi / 18 = 4 pi / 9,             sigma_2 = 9 / (4 pi)
   //   3-D: 4 pi int_0^2 q^2 f dq = 32 pi int_0^1 s^2 g ds = 32 pi (1/252 + 6/840 + 35/6930)
   //                              = 32 pi 8 / 495 = 256 pi / 495,     sigma_3 = 495 / (256 pi)
-  double sigma = 0.0;
-  switch (type) {
-    case KernelType::CUBIC_SPLINE:
-      sigma = (d == 2) ? 10.0 / (7.0 * M_PI) : 1.0 / M_PI;
-      break;
-    case KernelType::WENDLAND_C2:
-      sigma = (d == 2) ? 7.0 / (4.0 * M_PI) : 21.0 / (16.0 * M_PI);
-      break;
-    case KernelType::WENDLAND_C4:
-      sigma = (d == 2) ? 9.0 / (4.0 * M_PI) : 495.0 / (256.0 * M_PI);
-      break;
-  }
+  const double sigma = (d == 2) ? entry_of(type).sigma2 : entry_of(type).sigma3;
   norm = sigma / std::pow(h, d);
 }
 

@@ -10,6 +10,7 @@
 #define SPH_EXLO_KERNEL_H
 
 #include <string>
+#include <type_traits>
 
 namespace SPHExlo_NS {
 
@@ -18,6 +19,22 @@ enum class KernelType { CUBIC_SPLINE, WENDLAND_C2, WENDLAND_C4 };
 // parse a kernel keyword; returns false for an unknown name
 bool kernel_from_name(const std::string &name, KernelType &type);
 const char *kernel_name(KernelType type);
+
+// f(std::integral_constant<KernelType, K>()) for the kernel type known at run time: the
+// one switch over the kernel types, through which the loops specialised on the kernel
+// are chosen
+template <class F> inline decltype(auto) with_kernel_type(KernelType type, F &&f)
+{
+  switch (type) {
+    case KernelType::WENDLAND_C2:
+      return f(std::integral_constant<KernelType, KernelType::WENDLAND_C2>());
+    case KernelType::WENDLAND_C4:
+      return f(std::integral_constant<KernelType, KernelType::WENDLAND_C4>());
+    case KernelType::CUBIC_SPLINE:
+      break;
+  }
+  return f(std::integral_constant<KernelType, KernelType::CUBIC_SPLINE>());
+}
 
 struct Kernel {
   KernelType type = KernelType::CUBIC_SPLINE;
@@ -34,15 +51,7 @@ struct Kernel {
   // kernel value W(r)
   inline double w(double r) const
   {
-    switch (type) {
-      case KernelType::CUBIC_SPLINE:
-        return w_as<KernelType::CUBIC_SPLINE>(r);
-      case KernelType::WENDLAND_C2:
-        return w_as<KernelType::WENDLAND_C2>(r);
-      case KernelType::WENDLAND_C4:
-        return w_as<KernelType::WENDLAND_C4>(r);
-    }
-    return 0.0;    // not reached: the switch covers every KernelType (-Wswitch checks)
+    return with_kernel_type(type, [&](auto k) { return w_as<decltype(k)::value>(r); });
   }
 
   // (1/r) dW/dr, the factor that multiplies the separation vector x_i - x_j to give
@@ -50,15 +59,7 @@ struct Kernel {
   // r = 0 and the gradient itself vanishes there: no division by r is needed.
   inline double dw_over_r(double r) const
   {
-    switch (type) {
-      case KernelType::CUBIC_SPLINE:
-        return dw_over_r_as<KernelType::CUBIC_SPLINE>(r);
-      case KernelType::WENDLAND_C2:
-        return dw_over_r_as<KernelType::WENDLAND_C2>(r);
-      case KernelType::WENDLAND_C4:
-        return dw_over_r_as<KernelType::WENDLAND_C4>(r);
-    }
-    return 0.0;    // not reached
+    return with_kernel_type(type, [&](auto k) { return dw_over_r_as<decltype(k)::value>(r); });
   }
 
   // dW/dr

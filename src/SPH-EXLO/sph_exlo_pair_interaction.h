@@ -74,6 +74,17 @@ struct PairRates {
   double wx;              // XSPH weight 2 W_ab / (d_a + d_b), with TERM_XSPH only
 };
 
+// the arrays of a (LAMMPS) neighbour list that the pair loops read
+struct NeighbourArrays {
+  int inum;
+  const int *ilist, *numneigh;
+  int *const *firstneigh;
+};
+template <class List> inline NeighbourArrays neighbour_arrays(const List *list)
+{
+  return {list->inum, list->ilist, list->numneigh, list->firstneigh};
+}
+
 // sign: sign of the mass of an image across the axis (rz), 1 otherwise; art_scale:
 // 1/W(dp) of the type pair and art_power the exponent n of the artificial stress
 template <class Geometry, int TERMS, class Viscosity, KernelType K>
