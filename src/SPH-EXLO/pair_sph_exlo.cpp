@@ -42,6 +42,7 @@
 #include <cstring>
 #include <iterator>
 #include <utility>
+#include <variant>
 
 using namespace LAMMPS_NS;
 using namespace SPHExlo_NS;
@@ -290,7 +291,7 @@ void PairSPHExlo::init_style()
 
   const int dim = domain->dimension;
   kern = Kernel(kernel_type, dim, h_input);
-  viscosity = MonaghanViscosity(alpha, beta, eta2, h_input);
+  viscosity = make_viscosity(viscosity_type, alpha, beta, eta2, h_input);
 
   // the artificial stress scales with W(r)/W(dp), dp the initial particle spacing,
   // taken from the per-type mass and the reference density: dp = (m/rho0)^(1/d)
@@ -450,8 +451,12 @@ template <KernelType K> void PairSPHExlo::dispatch_pairs(int flags)
   auto run = [&](auto index) {
     constexpr int T = TERM_SETS[decltype(index)::value];
     if (flags != T) return false;
-    real_pairs<K, T>();
-    if (!walls.empty()) mirror_pairs<K, T>();
+    std::visit(
+        [&](const auto &visc) {
+          real_pairs<K, T>(visc);
+          if (!walls.empty()) mirror_pairs<K, T>(visc);
+        },
+        viscosity);
     return true;
   };
   const bool done = any_index(run, std::make_integer_sequence<int, std::size(TERM_SETS)>());
@@ -566,7 +571,8 @@ template <bool SPLIT> PairSide PairSPHExlo::side(int i) const
    and on the terms switched on: i accumulates in registers, j in memory
 ------------------------------------------------------------------------- */
 
-template <KernelType K, int TERMS> void PairSPHExlo::real_pairs()
+template <KernelType K, int TERMS, class Viscosity>
+void PairSPHExlo::real_pairs(const Viscosity &visc)
 {
   constexpr bool STRENGTH = (TERMS & TERM_STRENGTH) != 0;
   constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
@@ -606,8 +612,8 @@ template <KernelType K, int TERMS> void PairSPHExlo::real_pairs()
 
       PairRates r;
       const double art = ART ? inv_w_spacing[type[i] * ntp1 + type[j]] : 0.0;
-      pair_interaction<Cartesian, TERMS, MonaghanViscosity, K>(kern, viscosity, a, side<AVERAGE>(j),
-                                                               del, rsq, 1.0, art, art_power, r);
+      pair_interaction<Cartesian, TERMS, Viscosity, K>(kern, visc, a, side<AVERAGE>(j), del, rsq,
+                                                       1.0, art, art_power, r);
       counti += 1.0;
       support_count[j] += 1.0;
       if (r.compression > mui) mui = r.compression;
@@ -668,7 +674,8 @@ template <KernelType K, int TERMS> void PairSPHExlo::real_pairs()
    the neighbour list supplies every pair; the self-image of i comes on top.
 ------------------------------------------------------------------------- */
 
-template <KernelType K, int TERMS_REAL> void PairSPHExlo::mirror_pairs()
+template <KernelType K, int TERMS_REAL, class Viscosity>
+void PairSPHExlo::mirror_pairs(const Viscosity &visc)
 {
   // the mirror's deviator is reflected per pair: the symmetric bracket is formed per
   // pair too, from the deviator and pressure of each side
@@ -709,8 +716,8 @@ template <KernelType K, int TERMS_REAL> void PairSPHExlo::mirror_pairs()
       b.R = b.R ? Rm : nullptr;
       PairRates r;
       const double art = art_epsilon > 0.0 ? inv_w_spacing[type[i] * ntp1 + type[j]] : 0.0;
-      pair_interaction<Cartesian, TERMS, MonaghanViscosity, K>(kern, viscosity, side<true>(i), b,
-                                                               del, rsq, 1.0, art, art_power, r);
+      pair_interaction<Cartesian, TERMS, Viscosity, K>(kern, visc, side<true>(i), b, del, rsq, 1.0,
+                                                       art, art_power, r);
       const double mi = mass_of(i), mj = mass_of(j);
       const double mm = mi * mj;
       for (int d = 0; d < 3; d++) {
@@ -771,8 +778,14 @@ void PairSPHExlo::finish_rates()
       strain_rate(L, d);
       denergy[i] += contract(&state[i][State::S], d) / rhoi;
     }
-    viscous_signal[i] = viscosity.signal(csound[i], mu_max[i]);
+    viscous_signal[i] = viscous_signal_of(csound[i], mu_max[i]);
   }
+}
+
+// the signal speed the viscosity model adds to the time step of a compressed particle
+double PairSPHExlo::viscous_signal_of(double c, double mu) const
+{
+  return std::visit([&](const auto &visc) { return visc.signal(c, mu); }, viscosity);
 }
 
 /* ----------------------------------------------------------------------

@@ -57,7 +57,7 @@ class PairSPHExlo : public Pair {
   SPHExlo_NS::KernelType kernel_type;
   SPHExlo_NS::ViscosityType viscosity_type;
   double alpha, beta, eta2;  // viscosity coefficients, eta2 = (eta h)^2 / h^2
-  SPHExlo_NS::MonaghanViscosity viscosity;
+  SPHExlo_NS::ViscosityModel viscosity;
   int momentum_form;
   double art_epsilon;          // Monaghan artificial stress factor, 0 = off
   int art_power;               // exponent n of W(r)/W(dp)
@@ -105,8 +105,9 @@ class PairSPHExlo : public Pair {
   void start_sums(int i);    // density, pressure, sound speed and zeroed sums of atom i
   template <bool SPLIT> SPHExlo_NS::PairSide side(int i) const;
   template <SPHExlo_NS::KernelType K> void dispatch_pairs(int flags);
-  template <SPHExlo_NS::KernelType K, int TERMS> void real_pairs();
-  template <SPHExlo_NS::KernelType K, int TERMS> void mirror_pairs();
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void real_pairs(const Viscosity &);
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void mirror_pairs(const Viscosity &);
+  double viscous_signal_of(double c, double mu) const;
   void sum_density();
   void finish_rates();
   void correct_gradient(const double *moment, double scale, double L[3][3], double &drho_i,

@@ -61,6 +61,7 @@
 
 #include <cmath>
 #include <string>
+#include <variant>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -210,13 +211,17 @@ void PairSPHExloRZ::compute(int eflag, int vflag)
   // needed: the density rate follows from its trace)
   with_kernel_type(kern.type, [&](auto k) {
     constexpr KernelType K = decltype(k)::value;
-    if (xsph_on) {
-      real_pairs_rz<K, TERM_STRENGTH | TERM_XSPH>();
-      image_pairs<K, TERM_STRENGTH | TERM_XSPH>();
-    } else {
-      real_pairs_rz<K, TERM_STRENGTH>();
-      image_pairs<K, TERM_STRENGTH>();
-    }
+    std::visit(
+        [&](const auto &visc) {
+          if (xsph_on) {
+            real_pairs_rz<K, TERM_STRENGTH | TERM_XSPH>(visc);
+            image_pairs<K, TERM_STRENGTH | TERM_XSPH>(visc);
+          } else {
+            real_pairs_rz<K, TERM_STRENGTH>(visc);
+            image_pairs<K, TERM_STRENGTH>(visc);
+          }
+        },
+        viscosity);
   });
   if (force->newton_pair) comm->reverse_comm(this);
   finish_rates_rz();
@@ -259,7 +264,8 @@ PairSide PairSPHExloRZ::side_rz(int j) const
    the pairs of real (owned and LAMMPS ghost) atoms
 ------------------------------------------------------------------------- */
 
-template <KernelType K, int TERMS> void PairSPHExloRZ::real_pairs_rz()
+template <KernelType K, int TERMS, class Viscosity>
+void PairSPHExloRZ::real_pairs_rz(const Viscosity &visc)
 {
   constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
   double **x = atom->x;
@@ -285,8 +291,8 @@ template <KernelType K, int TERMS> void PairSPHExloRZ::real_pairs_rz()
       support_count[i] += 1.0;
       support_count[j] += 1.0;
       PairRates r;
-      pair_interaction<Axisymmetric, TERMS, MonaghanViscosity, K>(kern, viscosity, a, side_rz(j),
-                                                                  del, rsq, 1.0, 0.0, 0, r);
+      pair_interaction<Axisymmetric, TERMS, Viscosity, K>(kern, visc, a, side_rz(j), del, rsq, 1.0,
+                                                          0.0, 0, r);
       if (r.compression > mu_max[i]) mu_max[i] = r.compression;
       if (r.compression > mu_max[j]) mu_max[j] = r.compression;
       const double mi = rmass[i], mj = rmass[j];
@@ -326,8 +332,9 @@ template <KernelType K, int TERMS> void PairSPHExloRZ::real_pairs_rz()
    has no mirror for j when its material is in normal tension moving off it.
 ------------------------------------------------------------------------- */
 
-template <KernelType K, int TERMS>
-void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, double buf[3][6])
+template <KernelType K, int TERMS, class Viscosity>
+void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, const Viscosity &visc,
+                              double buf[3][6])
 {
   constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
   double **x = atom->x;
@@ -360,8 +367,8 @@ void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, double buf[3][6])
   support_count[ia] += 1.0;
   const PairSide b = {xm, vm, eta[j], csound[j], Bm, 0.0, nullptr};
   PairRates r;
-  pair_interaction<Axisymmetric, TERMS, MonaghanViscosity, K>(kern, viscosity, side_rz(ia), b, del,
-                                                              rsq, sign, 0.0, 0, r);
+  pair_interaction<Axisymmetric, TERMS, Viscosity, K>(kern, visc, side_rz(ia), b, del, rsq, sign,
+                                                      0.0, 0, r);
   if (r.compression > mu_max[ia]) mu_max[ia] = r.compression;
   const double mb = atom->rmass[j];
   const double fx = atom->rmass[ia] * mb * r.acc[0], fy = atom->rmass[ia] * mb * r.acc[1];
@@ -385,7 +392,8 @@ void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, double buf[3][6])
    neighbour list supplies every pair; the self-images of i come on top.
 ------------------------------------------------------------------------- */
 
-template <KernelType K, int TERMS> void PairSPHExloRZ::image_pairs()
+template <KernelType K, int TERMS, class Viscosity>
+void PairSPHExloRZ::image_pairs(const Viscosity &visc)
 {
   double **x = atom->x;
   const int nlocal = atom->nlocal;
@@ -410,14 +418,14 @@ template <KernelType K, int TERMS> void PairSPHExloRZ::image_pairs()
     for (int ii = 0; ii < inum; ii++) {
       const int i = ilist[ii];
       if (!near(img, i)) continue;
-      one_sided<K, TERMS>(i, i, img, buf);
+      one_sided<K, TERMS>(i, i, img, visc, buf);
       const int *jlist = firstneigh[i];
       const int jnum = numneigh[i];
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
         if (!near(img, j)) continue;
-        one_sided<K, TERMS>(i, j, img, buf);
-        if (newton_pair || j < nlocal) one_sided<K, TERMS>(j, i, img, buf);
+        one_sided<K, TERMS>(i, j, img, visc, buf);
+        if (newton_pair || j < nlocal) one_sided<K, TERMS>(j, i, img, visc, buf);
       }
     }
   }
@@ -477,7 +485,7 @@ void PairSPHExloRZ::finish_rates_rz()
       const double cl2 = (csound[i] * csound[i] + shear_term) * scale * scale;
       csound[i] = std::sqrt(cl2 - shear_term);
     }
-    viscous_signal[i] = viscosity.signal(csound[i], mu_max[i]);
+    viscous_signal[i] = viscous_signal_of(csound[i], mu_max[i]);
   }
 }
 

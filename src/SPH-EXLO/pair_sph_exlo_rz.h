@@ -50,11 +50,11 @@ class PairSPHExloRZ : public PairSPHExlo {
   };
 
   void prepare_atoms();
-  template <SPHExlo_NS::KernelType K, int TERMS> void real_pairs_rz();
-  template <SPHExlo_NS::KernelType K, int TERMS> void image_pairs();
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void real_pairs_rz(const Viscosity &);
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void image_pairs(const Viscosity &);
   SPHExlo_NS::PairSide side_rz(int j) const;
-  template <SPHExlo_NS::KernelType K, int TERMS>
-  void one_sided(int a, int j, const Image &img, double buffer[3][6]);
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>
+  void one_sided(int a, int j, const Image &img, const Viscosity &, double buffer[3][6]);
   void finish_rates_rz();
   void grow_rz_arrays();
 };

@@ -6,8 +6,9 @@
 //   pi(vdotr, rsq, csum, dsum, compression)   the viscous pressure term Pi_ab of a pair,
 //                                             in the units of the stress bracket
 //   signal(c, mu)                             its signal speed for the time step
-// and one row in viscosity_models below; the pair loops take it as a template
-// parameter, so it is inlined into them. csum is c_a + c_b, dsum the sum of the two
+// an alternative of ViscosityModel, a row in viscosity_models and a case of
+// make_viscosity below. The pair loops are instantiated for every alternative (through
+// std::visit), so the model is inlined into them. csum is c_a + c_b, dsum the sum of the two
 // densities that divide the bracket (rho in Cartesian geometry, the planar density
 // eta = 2 pi r rho in axisymmetry), vdotr = (v_a - v_b).(x_a - x_b).
 
@@ -15,6 +16,7 @@
 #define SPH_EXLO_VISCOSITY_H
 
 #include <string>
+#include <variant>
 
 namespace SPHExlo_NS {
 
@@ -50,6 +52,20 @@ struct MonaghanViscosity {
     return mu_max > 0.0 ? 1.2 * (alpha * c + beta * mu_max) : 0.0;
   }
 };
+
+// every viscosity model the pair loops are instantiated for
+using ViscosityModel = std::variant<MonaghanViscosity>;
+
+// the model of a keyword with the coefficients of the pair style
+inline ViscosityModel make_viscosity(ViscosityType type, double alpha, double beta, double eta2,
+                                     double h)
+{
+  switch (type) {
+    case ViscosityType::MONAGHAN:
+      break;
+  }
+  return MonaghanViscosity(alpha, beta, eta2, h);
+}
 
 struct ViscosityModelName {
   const char *name;
