@@ -8,16 +8,31 @@
 """
 
 import argparse
+import math
 import os
 import sys
+import warnings
 
 from . import __version__, plugin_dir, potentials_dir
 
 
+class UsageError(ValueError):
+    """A command-line option with a value that cannot be used."""
+
+
 def _add_fields_option(parser):
-    parser.add_argument("--fields", help="names of the compute columns c_ID[1] ... in order, "
-                        "e.g. 'rho p e sxx syy szz seqv epsp' (default: the 11 standard "
-                        "fields when the dump has 11 compute columns)")
+    parser.add_argument("--fields", help="names of unnamed compute columns c_ID[1] ... in the "
+                        "order of the compute command, e.g. 'rho p e sxx syy szz seqv epsp' "
+                        "(default: the names of the dump header; dumps written with "
+                        "dump_modify colname need none)")
+
+
+def _add_material_options(parser):
+    parser.add_argument("--material", help="material of the run, for the reference rows "
+                        "(default: from the pair_coeff command of a log.lammps next to the "
+                        "dump that wrote it; none found: no reference rows)")
+    parser.add_argument("--log", dest="material_log", metavar="LOG",
+                        help="LAMMPS log of the run, to take the material from")
 
 
 def _parser():
@@ -52,7 +67,9 @@ def _parser():
     _add_fields_option(ana)
     ana.add_argument("--taylor", type=float, metavar="DX",
                      help="Taylor-impact metrics (final length, footprint) for spacing DX")
-    ana.add_argument("--dimension", type=int, default=3, choices=(2, 3))
+    ana.add_argument("--dimension", type=int, choices=(2, 3),
+                     help="2 or 3 (default: 2 if the particles lie in a plane z = const)")
+    _add_material_options(ana)
 
     plot = sub.add_parser("plot", help="PNG of the energy history (log) or of a field (dump)")
     plot.add_argument("file", help="LAMMPS log file or dump file")
@@ -64,13 +81,17 @@ def _parser():
     _add_fields_option(plot)
     plot.add_argument("--taylor", type=float, metavar="DX",
                       help="plot the Taylor-impact profile of the dump for spacing DX")
-    plot.add_argument("--dimension", type=int, default=3, choices=(2, 3))
+    plot.add_argument("--dimension", type=int, choices=(2, 3),
+                      help="2 or 3 (default: 2 if the particles lie in a plane z = const)")
 
     tay = sub.add_parser("taylor", help="final length, footprint and profile of a Taylor-impact dump")
-    tay.add_argument("dump", help="LAMMPS dump custom file with x y z (last frame is used)")
+    tay.add_argument("dump", help="LAMMPS dump custom file with x y z (the last complete "
+                     "frame is used)")
     tay.add_argument("--dx", type=float, required=True, help="initial particle spacing")
-    tay.add_argument("--dimension", type=int, default=3, choices=(2, 3))
+    tay.add_argument("--dimension", type=int, choices=(2, 3),
+                     help="2 or 3 (default: 2 if the particles lie in a plane z = const)")
     tay.add_argument("--plot", help="write the profile plot to this PNG file")
+    _add_material_options(tay)
     return parser
 
 
@@ -97,39 +118,109 @@ def _run(args):
     return 0
 
 
-def _analyze(args):
-    from . import analysis, taylor
+def _positive(option, value):
+    """A spacing option: a positive finite number, or a UsageError naming the option."""
+    if value is None:
+        return None
+    if not (math.isfinite(value) and value > 0.0):
+        raise UsageError(f"{option} {value}: the spacing must be a positive number")
+    return value
 
-    frame = analysis.read_dump(args.dump, frame=args.frame, fields=args.fields)
+
+def _read_frame(args, path):
+    """The frame --frame of a dump, with the errors naming the options."""
+    from . import dumps
+
+    with warnings.catch_warnings():
+        # read_dump below says it, once
+        warnings.simplefilter("ignore", dumps.IncompleteFrameWarning)
+        count = dumps.frame_count(path)
+    if not -count <= args.frame < count:
+        raise UsageError(f"--frame {args.frame}: {path} has {count} complete "
+                         f"frame{'s' if count != 1 else ''} (use 0 to {count - 1}, or -{count} "
+                         "to -1)")
+    return dumps.read_dump(path, frame=args.frame, fields=getattr(args, "fields", None))
+
+
+def _measure(args, frame, dx, option):
+    """Taylor metrics of a frame, with the errors naming the options."""
+    from . import dumps, taylor
+
+    dimension = args.dimension or dumps.dimension(frame)
+    try:
+        taylor.check_spacing(frame["x"], dx, dimension=dimension, option=option)
+    except ValueError as err:
+        text = str(err)
+        if text.startswith("dimension"):
+            text = "--" + text
+        raise UsageError(text) from None
+    return taylor.measure(frame, dx, dimension=dimension)
+
+
+def _material(args, dump):
+    """The material(s) of the run that wrote a dump, or None."""
+    from . import logs
+
+    if args.material:
+        return args.material.split()
+    log = args.material_log or logs.log_for_dump(dump)
+    return logs.materials(log) if log else None
+
+
+def _unnamed_note(frame, columns):
+    from . import dumps
+
+    unnamed = [c for c in dumps.unnamed_compute_columns(columns) if c in frame]
+    if unnamed:
+        return (f"note: the compute columns {' '.join(unnamed)} carry no names in the dump "
+                "header; give --fields in the order of the compute command, or write the dump "
+                "with dump_modify colname (see sphexlo.fields)")
+    return None
+
+
+def _analyze(args):
+    from . import dumps, taylor
+
+    dx = _positive("--taylor", args.taylor)
+    frame = _read_frame(args, args.dump)
     print(f"{args.dump}: step {frame['step']}, {len(frame['id'])} particles")
-    if args.taylor:
-        result = analysis.taylor_metrics(frame, args.taylor, dimension=args.dimension)
-        for line in taylor.report(result):
+    if dx is not None:
+        result = _measure(args, frame, dx, "--taylor")
+        for line in taylor.report(result, material=_material(args, args.dump)):
             print(line)
         return 0
     print(f"{'quantity':12s}{'min':>16s}{'mean':>16s}{'max':>16s}")
-    for name, lo, mean, hi in analysis.summary(frame):
+    for name, lo, mean, hi in dumps.summary(frame):
         print(f"{name:12s}{lo:16.6g}{mean:16.6g}{hi:16.6g}")
+    note = None if args.fields else _unnamed_note(frame, dumps.dump_columns(args.dump))
+    if note:
+        print(note)
     return 0
 
 
 def _plot(args):
-    from . import analysis, taylor
+    from . import dumps, logs, plots, taylor
 
     stem = os.path.basename(args.file).replace(".", "_")
-    if not analysis.is_dump(args.file):
+    _positive("--spacing", args.spacing)
+    dx = _positive("--taylor", args.taylor)
+    if not dumps.is_dump(args.file):
         output = args.output or f"{stem}_energy.png"
-        analysis.plot_energy(analysis.energy_history(args.file), output,
-                             title=f"energy history: {os.path.basename(args.file)}")
-    elif args.taylor:
+        plots.plot_energy(logs.energy_history(args.file), output,
+                          title=f"energy history: {os.path.basename(args.file)}")
+    elif dx is not None:
         output = args.output or f"{stem}_profile.png"
-        result = analysis.taylor_metrics(analysis.read_dump(args.file, frame=args.frame),
-                                         args.taylor, dimension=args.dimension)
+        result = _measure(args, _read_frame(args, args.file), dx, "--taylor")
         taylor.plot_profile(result, output)
     else:
         output = args.output or f"{stem}_{args.field}.png"
-        frame = analysis.read_dump(args.file, frame=args.frame, fields=args.fields)
-        analysis.plot_field(frame, args.field, output, axis=args.axis, spacing=args.spacing)
+        frame = _read_frame(args, args.file)
+        if args.field not in frame:
+            have = " ".join(k for k in frame if k not in ("step", "stress"))
+            note = _unnamed_note(frame, dumps.dump_columns(args.file)) if not args.fields else None
+            raise UsageError(f"--field {args.field}: no such column in {args.file} (have: "
+                             f"{have})" + (f"; {note[len('note: '):]}" if note else ""))
+        plots.plot_field(frame, args.field, output, axis=args.axis, spacing=args.spacing)
     print(f"plot: {output}")
     return 0
 
@@ -137,14 +228,21 @@ def _plot(args):
 def _taylor(args):
     from . import taylor
 
-    positions, _ = taylor.read_dump(args.dump)
-    result = taylor.metrics(positions, args.dx, dimension=args.dimension)
-    for line in taylor.report(result):
+    dx = _positive("--dx", args.dx)
+    args.frame = -1
+    frame = _read_frame(args, args.dump)
+    result = _measure(args, frame, dx, "--dx")
+    print(f"{args.dump}: step {frame['step']}, {len(frame['id'])} particles")
+    for line in taylor.report(result, material=_material(args, args.dump)):
         print(line)
     if args.plot:
         taylor.plot_profile(result, args.plot)
         print(f"profile plot: {args.plot}")
     return 0
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None):
+    print(f"sphexlo: warning: {message}", file=sys.stderr)
 
 
 def main(argv=None):
@@ -174,8 +272,14 @@ def main(argv=None):
         parser.print_help()
         return 0
     try:
-        return commands[args.command](args)
-    except (OSError, ValueError, KeyError, RuntimeError) as err:
+        with warnings.catch_warnings():
+            warnings.simplefilter("default")
+            warnings.showwarning = _show_warning
+            return commands[args.command](args)
+    except KeyError as err:
+        print(f"sphexlo {args.command}: {err.args[0] if err.args else err}", file=sys.stderr)
+        return 1
+    except (OSError, ValueError, RuntimeError) as err:
         print(f"sphexlo {args.command}: {err}", file=sys.stderr)
         return 1
     except Exception as err:  # a LAMMPS error from the lammps module

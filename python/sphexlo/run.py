@@ -32,8 +32,10 @@ from collections import namedtuple
 
 import numpy as np
 
-#: fields of the ``compute sph/exlo/atom`` that :meth:`Scene.fields` defines, in order
-FIELDS = ("rho", "p", "e", "sxx", "syy", "szz", "sxy", "sxz", "syz", "seqv", "epsp")
+from . import logs
+from .fields import FIELDS, STRESS
+
+# FIELDS (from sphexlo.fields) is every field of compute sph/exlo/atom: Scene.fields returns them all
 
 #: ID of the per-atom compute that :meth:`Scene.fields` adds to the finished run
 FIELDS_COMPUTE = "sphexlo_fields"
@@ -438,8 +440,8 @@ class Scene:
     def fields(self):
         """Per-atom SPH fields at the end of the run, sorted by atom ID.
 
-        The scene defines ``compute sphexlo_fields all sph/exlo/atom`` with the fields
-        of :data:`FIELDS` and runs ``run 0 post no`` once so that it is initialised
+        The scene defines ``compute sphexlo_fields all sph/exlo/atom`` with every field
+        of :data:`sphexlo.fields.FIELDS` and runs ``run 0 post no`` once so that it is initialised
         (no step is taken; the state is not changed, one thermo line is added to the
         log). With several MPI ranks the arrays of all atoms are gathered on every rank.
 
@@ -447,11 +449,12 @@ class Scene:
         -------
         dict of numpy.ndarray
             ``id`` (N,) int, ``type`` (N,) int, ``x`` and ``v`` (N, 3), the fields of
-            :data:`FIELDS` (N,) each (density, pressure, specific internal energy, the
-            six components of the total stress sigma = -p I + S, von Mises stress and
-            equivalent plastic strain) and ``stress`` (N, 6) with the columns sxx, syy,
-            szz, sxy, sxz, syz. Units are those of the input (SI: kg/m^3, Pa, J/kg, m,
-            m/s).
+            :data:`sphexlo.fields.FIELDS` (N,) each (density, pressure, specific
+            internal energy, the six components of the total stress sigma = -p I + S,
+            von Mises stress, equivalent plastic strain, bulk and longitudinal sound
+            speeds and damage; see :data:`sphexlo.fields.SCHEMA`) and ``stress`` (N, 6)
+            with the columns sxx, syy, szz, sxy, sxz, syz. Units are those of the input
+            (SI: kg/m^3, Pa, J/kg, m, m/s).
         """
         self._require_run()
         lmp = self.lmp
@@ -488,14 +491,14 @@ class Scene:
         result = {"id": ids[order], "type": types[order], "x": x[order], "v": v[order]}
         for k, name in enumerate(FIELDS):
             result[name] = values[order, k].copy()
-        result["stress"] = values[order, 3:9].copy()
+        result["stress"] = np.column_stack([result[name] for name in STRESS])
         self._fields = (step, result)
         return result
 
     def energies(self):
         """Global energies against time, from the thermo output in the log file.
 
-        Reads the log with :func:`sphexlo.analysis.energy_history`: the columns
+        Reads the log with :func:`sphexlo.logs.energy_history`: the columns
         ``f_ID[1]``, ``f_ID[2]`` and ``f_ID[3]`` of the script's fix sph/exlo (ID
         taken from the log) and its time column (``time`` or an equal-style variable
         defined as ``time``, like ``v_time`` of the examples). The thermo output
@@ -508,15 +511,13 @@ class Scene:
         dict
             ``step``, ``time``, ``kinetic``, ``internal`` and ``total`` energy (numpy
             arrays, one entry per thermo output, in the input's units), ``units`` and
-            ``fix_id``, as for :func:`sphexlo.analysis.energy_history`.
+            ``fix_id``, as for :func:`sphexlo.logs.energy_history`.
         """
         self._require_run()
         from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
 
-        from . import analysis
-
         self.lmp.flush_buffers()
-        history = analysis.energy_history(self.log)
+        history = logs.energy_history(self.log)
         step = self.step
         if history["step"][-1] < step:
             # a run stopped by fix halt prints no thermo line for its last step

@@ -8,7 +8,12 @@ to the top surface; the footprint diameter is measured over the particles within
 spacing of the wall (3-D: 2 r_max + dx; 2-D: the width x_max - x_min + dx).
 """
 
+import math
+from collections import namedtuple
+
 import numpy as np
+
+from . import dumps
 
 # the experiment and the source paper's SPH (Armco iron, 221 m/s, L0 30 mm, D0 10 mm)
 EXPERIMENT_LENGTH_MM = (23.13, 23.59)
@@ -16,19 +21,67 @@ EXPERIMENT_FOOTPRINT_MM = (16.70, 17.04)
 PAPER_SPH_LENGTH_MM = 22.75
 PAPER_SPH_FOOTPRINT_MM = 16.12
 
+Reference = namedtuple("Reference", "material case experiment_length experiment_footprint "
+                       "sph_length sph_footprint")
+Reference.__doc__ = """Measured final shape of a Taylor test, for the rows of :func:`report`.
 
-def read_dump(path, columns=()):
-    """Positions and extra columns of the last frame of a LAMMPS dump.
+Attributes
+----------
+material : str
+    The material the numbers belong to.
+case : str
+    The test: impact speed and bar size.
+experiment_length, experiment_footprint : tuple of float
+    Experimental bands (mm).
+sph_length, sph_footprint : float
+    The source paper's SPH result (mm).
+"""
 
-    A thin wrapper over :func:`sphexlo.analysis.read_dump` (MDAnalysis's LAMMPSDUMP
-    reader).
+#: reference results by material-name prefix: every ArmcoIron* model of
+#: potentials/iron.sphexlo is Armco iron, compared with the same experiment
+REFERENCES = {
+    "ArmcoIron": Reference("Armco iron", "221 m/s, L0 30 mm, D0 10 mm", EXPERIMENT_LENGTH_MM,
+                           EXPERIMENT_FOOTPRINT_MM, PAPER_SPH_LENGTH_MM, PAPER_SPH_FOOTPRINT_MM),
+}
+
+
+def reference(materials):
+    """The :data:`Reference` that belongs to the material(s) of a run, or None.
+
+    Parameters
+    ----------
+    materials : str or sequence of str or None
+        Material name(s) of the run (the names of its ``pair_coeff`` command).
+
+    Returns
+    -------
+    Reference or None
+        The reference of the material, if every name belongs to the same one.
+    """
+    if materials is None:
+        return None
+    if isinstance(materials, str):
+        materials = [materials]
+    found = {key for key in REFERENCES for m in materials if m.startswith(key)}
+    matched = all(any(m.startswith(key) for key in REFERENCES) for m in materials)
+    if len(found) != 1 or not matched:
+        return None
+    return REFERENCES[found.pop()]
+
+
+def read_dump(path, columns=(), frame=-1):
+    """Positions and extra columns of a frame of a LAMMPS dump (default: the last
+    complete one), read with MDAnalysis's LAMMPSDUMP reader (:mod:`sphexlo.dumps`).
 
     Parameters
     ----------
     path : str or path-like
-        ``dump custom`` file with ``id x y z``.
+        ``dump custom`` file with ``id x y`` (and ``z`` in 3-D).
     columns : sequence of str, optional
-        Names of further dump columns to return, as written in the dump header.
+        Names of further dump columns to return, exactly as written in the dump header
+        (``vx``, ``c_s[2]``, or ``rho`` in a dump with named columns).
+    frame : int, optional
+        Index among the complete frames (default: the last).
 
     Returns
     -------
@@ -36,12 +89,81 @@ def read_dump(path, columns=()):
         Coordinates as written in the dump, sorted by atom id.
     extra : dict
         The requested columns, sorted the same way.
-    """
-    from .analysis import read_dump as read_frame
 
-    frame = read_frame(path)
-    extra = {name: frame[name] for name in columns}
-    return frame["x"], extra
+    Raises
+    ------
+    ValueError
+        If a column is not in the dump header, or the dump has no complete frame.
+    """
+    data = dumps.read_columns(path, columns, frame=frame)
+    return data["x"], {name: data[name] for name in columns}
+
+
+def check_spacing(positions, dx, dimension=3, axis=None, option="dx"):
+    """Refuse a spacing or dimension that cannot belong to these particles.
+
+    Parameters
+    ----------
+    positions : array_like, shape (N, 3)
+        Particle coordinates.
+    dx : float
+        The initial particle spacing given by the user.
+    dimension : int, optional
+        2 or 3.
+    axis : int, optional
+        Bar axis (default: z in 3-D, y in 2-D).
+    option : str, optional
+        Name of the option the spacing came from, for the messages.
+
+    Raises
+    ------
+    ValueError
+        If ``dx`` is not a positive finite number, is not smaller than the extent of
+        the particles along the bar axis, or differs from the median nearest-neighbour
+        distance of the particles by more than a factor 10 (the spacing of another
+        run, or in other units); if ``dimension`` is not 2 or 3, or is 2 for particles
+        that are not in a plane z = const, or 3 for particles that are.
+    """
+    try:
+        value = float(dx)
+    except (TypeError, ValueError):
+        raise ValueError(f"{option} must be a number, got {dx!r}") from None
+    if not (math.isfinite(value) and value > 0.0):
+        raise ValueError(f"{option} must be a positive particle spacing, got {dx}")
+    if dimension not in (2, 3):
+        raise ValueError(f"dimension must be 2 or 3, got {dimension}")
+    positions = np.asarray(positions, dtype=float)
+    if len(positions) < 2:
+        raise ValueError(f"the frame has {len(positions)} particle(s): nothing to measure")
+    planar = np.ptp(positions[:, 2]) == 0.0
+    if dimension == 2 and not planar:
+        raise ValueError(f"dimension 2, but the particles are 3-D (z spans "
+                         f"{np.ptp(positions[:, 2]):.6g})")
+    if dimension == 3 and planar:
+        raise ValueError("dimension 3, but the particles lie in the plane z = "
+                         f"{positions[0, 2]:.6g} (a 2-D run: use dimension 2)")
+    if axis is None:
+        axis = 2 if dimension == 3 else 1
+    extent = np.ptp(positions[:, axis])
+    if value >= extent:
+        raise ValueError(f"{option} {dx} is not smaller than the extent {extent:.6g} of the "
+                         f"particles along the bar axis {'xyz'[axis]}: give the initial "
+                         "particle spacing")
+    spacing = _median_neighbour_distance(positions[:, :dimension])
+    if spacing > 0.0 and not 0.1 <= value / spacing <= 10.0:
+        raise ValueError(f"{option} {dx} differs by more than a factor 10 from the median "
+                         f"nearest-neighbour distance {spacing:.6g} of the particles: give the "
+                         "initial particle spacing of this run, in the dump's length unit")
+
+
+def _median_neighbour_distance(points, sample=2000):
+    """Median distance from (a sample of) the particles to their nearest neighbour."""
+    from scipy.spatial import cKDTree
+
+    tree = cKDTree(points)
+    step = max(1, len(points) // sample)
+    distances, _ = tree.query(points[::step], k=2)
+    return float(np.median(distances[:, 1]))
 
 
 def metrics(positions, dx, dimension=3, axis=None, wall=0.0):
@@ -55,6 +177,9 @@ def metrics(positions, dx, dimension=3, axis=None, wall=0.0):
     height = positions[:, axis] - wall
     length = height.max() + 0.5 * dx
     lateral = [k for k in range(dimension) if k != axis]
+    if not np.any(height < dx):
+        raise ValueError(f"no particle within {dx:g} of the wall plane {'xyz'[axis]} = {wall:g} "
+                         f"(the lowest is at {height.min() + wall:.6g}): no footprint to measure")
     if dimension == 3:
         radius = np.hypot(positions[:, lateral[0]], positions[:, lateral[1]])
         foot = height < dx
@@ -69,6 +194,46 @@ def metrics(positions, dx, dimension=3, axis=None, wall=0.0):
     profile_z = (levels + 0.5) * dx
     profile_r = np.array([radius[layer == k].max() + 0.5 * dx for k in levels])
     return {"length": length, "footprint": footprint, "profile_z": profile_z, "profile_r": profile_r}
+
+
+def measure(frame, dx, dimension=None, axis=None, wall=0.0):
+    """Taylor-impact metrics of a frame or dump, with the inputs checked.
+
+    Parameters
+    ----------
+    frame : dict or str or path-like
+        A frame (with ``x``, from :func:`sphexlo.dumps.read_dump` or
+        :meth:`sphexlo.run.Scene.fields`) or the path of a dump, whose last complete
+        frame is used.
+    dx : float
+        Initial particle spacing.
+    dimension : int, optional
+        2 or 3 (default: 2 if the particles lie in a plane z = const, else 3).
+    axis : int, optional
+        Bar axis (default: z in 3-D, y in 2-D).
+    wall : float, optional
+        Position of the wall plane along the axis.
+
+    Returns
+    -------
+    dict
+        ``length``, ``footprint``, ``profile_z`` and ``profile_r`` (see
+        :func:`metrics`), in the dump's length unit, and ``step``, the step of the
+        frame (None if the frame has none).
+
+    Raises
+    ------
+    ValueError
+        See :func:`check_spacing`.
+    """
+    if not isinstance(frame, dict):
+        frame = dumps.read_dump(frame)
+    if dimension is None:
+        dimension = dumps.dimension(frame)
+    check_spacing(frame["x"], dx, dimension=dimension, axis=axis)
+    result = metrics(frame["x"], dx, dimension=dimension, axis=axis, wall=wall)
+    result["step"] = frame.get("step")
+    return result
 
 
 def plot_profile(result, path, title="Taylor impact", unit_scale=1.0e3):
@@ -105,15 +270,36 @@ def plot_profile(result, path, title="Taylor impact", unit_scale=1.0e3):
     return path
 
 
-def report(result, unit_scale=1.0e3):
-    """Lines comparing a result with the experiment and the paper's SPH."""
+def report(result, unit_scale=1.0e3, material="ArmcoIron"):
+    """Lines of a result, with the reference rows of its material.
+
+    Parameters
+    ----------
+    result : dict
+        From :func:`metrics` or :func:`measure`.
+    unit_scale : float, optional
+        Factor from the result's length unit to mm (1e3 for SI input).
+    material : str or sequence of str or None, optional
+        Material(s) of the run. The experiment and the paper's SPH are printed only
+        when they belong to it (see :data:`REFERENCES`); None prints no reference rows.
+
+    Returns
+    -------
+    list of str
+    """
     length = result["length"] * unit_scale
     foot = result["footprint"] * unit_scale
-    lo, hi = EXPERIMENT_LENGTH_MM
-    flo, fhi = EXPERIMENT_FOOTPRINT_MM
-    return [
+    lines = [
         f"{'':22s}{'final length (mm)':>20s}{'footprint diameter (mm)':>26s}",
         f"{'SPH-EXLO':22s}{length:20.2f}{foot:26.2f}",
-        f"{'experiment':22s}{f'{lo:.2f}-{hi:.2f}':>20s}{f'{flo:.2f}-{fhi:.2f}':>26s}",
-        f"{'paper SPH':22s}{PAPER_SPH_LENGTH_MM:20.2f}{PAPER_SPH_FOOTPRINT_MM:26.2f}",
     ]
+    ref = reference(material)
+    if ref is not None:
+        lo, hi = ref.experiment_length
+        flo, fhi = ref.experiment_footprint
+        lines += [
+            f"{'experiment':22s}{f'{lo:.2f}-{hi:.2f}':>20s}{f'{flo:.2f}-{fhi:.2f}':>26s}",
+            f"{'paper SPH':22s}{ref.sph_length:20.2f}{ref.sph_footprint:26.2f}",
+            f"(reference: {ref.material}, {ref.case})",
+        ]
+    return lines
