@@ -245,7 +245,7 @@ def field_names(columns, fields=None):
         Names of the compute's fields in the order of the ``compute sph/exlo/atom``
         command (a string is split at blanks), one per ``c_ID[k]`` column. Default:
         none; the columns keep the names of the header. A dump written with
-        ``dump_modify colname`` needs none.
+        ``dump_modify colname`` needs none (names it already has are accepted).
 
     Returns
     -------
@@ -264,6 +264,8 @@ def field_names(columns, fields=None):
     if isinstance(fields, str):
         fields = fields.split()
     fields = list(fields)
+    if not compute_columns and fields and all(f in columns for f in fields):
+        return {}  # the header has these names already (dump_modify colname)
     if len(fields) != len(compute_columns):
         have = " ".join(compute_columns) if compute_columns else "none"
         raise ValueError(f"{len(fields)} field names for {len(compute_columns)} unnamed compute "
