@@ -12,11 +12,10 @@ is that of contact against the cross-body SPH interactions it replaces.
 
 import argparse
 import os
-import re
 import statistics
-import subprocess
-import sys
 import tempfile
+
+from sphexlo.launch import loop_time, run_lmp, section_time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLES = os.path.join(HERE, "..", "examples", "contact")
@@ -24,19 +23,12 @@ SCENES = {"rings": "in.rings", "projectile": "in.projectile"}
 
 
 def run_once(name, contact, steps, workdir):
-    text = open(os.path.join(EXAMPLES, SCENES[name])).read()
-    text = text.replace("../../potentials/", os.path.abspath(os.path.join(HERE, "..", "potentials")) + "/")
-    text = text.split("fix             stop all halt")[0] + f"run {steps}\n"
-    path = os.path.join(workdir, "in.cost")
-    with open(path, "w") as f:
-        f.write(text)
-    exe = os.path.join(os.path.dirname(sys.executable), "lmp")
-    out = subprocess.run([exe, "-in", path, "-log", "none", "-var", "contact", contact,
-                          "-var", "dumpfile", os.path.join(workdir, "dump.cost")],
-                         capture_output=True, text=True, cwd=workdir, check=True).stdout
-    loop = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out)[-1]
-    pair = re.findall(r"^Pair\s+\|\s+([0-9.eE+-]+)", out, re.M)[-1]
-    return float(loop[0]) / int(loop[1]), float(pair) / int(loop[1]), int(loop[2])
+    """The first `steps` steps of an example (its variables nsteps and contact)."""
+    out = run_lmp(os.path.join(EXAMPLES, SCENES[name]),
+                  {"contact": contact, "nsteps": steps,
+                   "dumpfile": os.path.join(workdir, "dump.cost")}).output
+    seconds, nsteps, natoms = loop_time(out)
+    return seconds / nsteps, section_time(out, "Pair") / nsteps, natoms
 
 
 def main():

@@ -19,32 +19,24 @@ import statistics
 import sys
 import tempfile
 
-from taylor_validation import example_script, loop_time, run_lammps
+from sphexlo.launch import loop_time, run_lmp, section_time
 
-NEIGHBOR_LINE = "neighbor        $(0.2*v_dx) bin"
-
-
-def scene(skin_fraction, workdir):
-    """The 3-D Taylor example with the skin set to `skin_fraction` spacings."""
-    path = example_script("in.taylor3d", workdir)
-    text = open(path).read()
-    assert NEIGHBOR_LINE in text, "the example's neighbor line has changed"
-    with open(path, "w") as f:
-        f.write(text.replace(NEIGHBOR_LINE, f"neighbor        $({skin_fraction}*v_dx) bin"))
-    return path
+from taylor_validation import example
 
 
 def run_once(skin_fraction, args, workdir):
-    variables = {"refine": args.refine, "nsteps": args.steps,
+    """The 3-D Taylor example with the skin set to `skin_fraction` spacings (its
+    variable skin)."""
+    variables = {"refine": args.refine, "nsteps": args.steps, "skin": skin_fraction,
                  "dumpfile": os.path.join(workdir, "dump.skin")}
-    out, _, _, _ = run_lammps(scene(skin_fraction, workdir), variables, workdir)
+    out = run_lmp(example("in.taylor3d"), variables).output
     seconds, nsteps, natoms = loop_time(out)
     # the breakdown of the main run (the shape measurement at the end is a run 0)
-    section = lambda name: float(re.findall(rf"^{name}\s+\|\s+[0-9.eE+-]+\s+\|\s+([0-9.eE+-]+)", out, re.M)[0])
     builds = int(re.findall(r"Neighbor list builds = (\d+)", out)[0])
     dangerous = int(re.findall(r"Dangerous builds = (\d+)", out)[0])
-    return {"rate": natoms * nsteps / seconds, "pair": section("Pair"), "neigh": section("Neigh"),
-            "builds": builds, "dangerous": dangerous, "natoms": natoms}
+    return {"rate": natoms * nsteps / seconds, "pair": section_time(out, "Pair"),
+            "neigh": section_time(out, "Neigh"), "builds": builds, "dangerous": dangerous,
+            "natoms": natoms}
 
 
 def main():

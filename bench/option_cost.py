@@ -13,60 +13,44 @@ two-panel chart (speed against the default; change of final length and footprint
 
 import argparse
 import os
-import re
 import statistics
-import subprocess
 import sys
 import tempfile
 
+from sphexlo.launch import loop_time, print_values, run_lmp
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLE = os.path.join(HERE, "..", "examples", "taylor-3d", "in.taylor3d")
-POTENTIALS = os.path.abspath(os.path.join(HERE, "..", "potentials"))
 
-# name, extra pair_style keywords, extra fix sph/exlo keywords, material
+# name and the input variables of examples/taylor-3d/in.taylor3d that select it
 VARIANTS = [
-    ("default (EPP, cubic, alpha=beta=1)", "", "", "ArmcoIron"),
-    ("strength none (hydrodynamic)", "", "", "ArmcoIronHydro"),
-    ("strength elastic (never yields)", "", "", "ArmcoIronElastic"),
-    ("strength johnson-cook", "", "", "ArmcoIronJC"),
-    ("viscosity alpha=beta=0.5", "__AV__alpha 0.5 beta 0.5", "", "ArmcoIron"),
-    ("artificial_stress 0.3 4", "artificial_stress 0.3 4", "", "ArmcoIron"),
-    ("xsph 0.5", "", "xsph 0.5", "ArmcoIron"),
-    ("kernel wendland2", "kernel wendland2", "", "ArmcoIron"),
-    ("kernel wendland4", "kernel wendland4", "", "ArmcoIron"),
-    ("density summation", "density summation", "", "ArmcoIron"),
-    ("momentum average", "momentum average", "", "ArmcoIron"),
-    ("correction yes", "correction yes", "", "ArmcoIron"),
+    ("default (EPP, cubic, alpha=beta=1)", {}),
+    ("strength none (hydrodynamic)", {"material": "ArmcoIronHydro"}),
+    ("strength elastic (never yields)", {"material": "ArmcoIronElastic"}),
+    ("strength johnson-cook", {"material": "ArmcoIronJC"}),
+    ("viscosity alpha=beta=0.5", {"alpha": 0.5, "beta": 0.5}),
+    ("artificial_stress 0.3 4", {"pair_options": "artificial_stress 0.3 4"}),
+    ("xsph 0.5", {"fix_options": "xsph 0.5"}),
+    ("kernel wendland2", {"pair_options": "kernel wendland2"}),
+    ("kernel wendland4", {"pair_options": "kernel wendland4"}),
+    ("density summation", {"pair_options": "density summation"}),
+    ("momentum average", {"pair_options": "momentum average"}),
+    ("correction yes", {"pair_options": "correction yes"}),
 ]
 
 
-def script(pair, fix, material, steps=None):
-    text = open(EXAMPLE).read().replace("../../potentials/", POTENTIALS + "/")
-    if pair.startswith("__AV__"):
-        text = text.replace("alpha 1.0 beta 1.0", pair[len("__AV__"):])
-    elif pair:
-        text = text.replace("alpha 1.0 beta 1.0", f"alpha 1.0 beta 1.0 {pair}")
-    if fix:
-        text = text.replace("sph/exlo cfl 0.3", f"sph/exlo cfl 0.3 {fix}")
-    text = text.replace("${material}", material)
+def lmp(variables, workdir, refine, steps=None, dump="dump.x"):
+    """Output of one run of the example with the variant's variables (the first
+    `steps` steps if given, else to rest)."""
+    values = dict(variables, refine=refine, dumpfile=os.path.join(workdir, dump))
     if steps is not None:
-        text = text.split("# stop once the bar is at rest")[0] + f"run {steps}\n"
-    return text
-
-
-def lmp(text, workdir, refine, dump="dump.x"):
-    path = os.path.join(workdir, "in.opt")
-    with open(path, "w") as f:
-        f.write(text)
-    exe = os.path.join(os.path.dirname(sys.executable), "lmp")
-    return subprocess.run([exe, "-in", path, "-log", "none", "-var", "refine", str(refine),
-                           "-var", "dumpfile", os.path.join(workdir, dump)],
-                          capture_output=True, text=True, cwd=workdir, check=True).stdout
+        values["nsteps"] = steps
+    return run_lmp(EXAMPLE, values).output
 
 
 def throughput(out):
-    loop = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out)[-1]
-    return int(loop[2]) * int(loop[1]) / float(loop[0])
+    seconds, steps, atoms = loop_time(out)
+    return atoms * steps / seconds
 
 
 def write_csv(path, rows):
@@ -137,13 +121,11 @@ def main():
     effect = {}
     with tempfile.TemporaryDirectory() as workdir:
         for _ in range(args.repeat):
-            for name, pair, fix, material in VARIANTS:
-                rates[name].append(throughput(lmp(script(pair, fix, material, args.steps), workdir,
-                                                  args.cost_refine)))
-        for name, pair, fix, material in VARIANTS:
-            out = lmp(script(pair, fix, material), workdir, 1)
-            line = [l for l in out.splitlines() if l.startswith("TAYLOR")][-1].split()
-            effect[name] = dict(zip(line[1::2], map(float, line[2::2])))
+            for name, variables in VARIANTS:
+                rates[name].append(throughput(lmp(variables, workdir, args.cost_refine,
+                                                  args.steps)))
+        for name, variables in VARIANTS:
+            effect[name] = print_values(lmp(variables, workdir, 1), "TAYLOR")
             print(f"{name}: done", file=sys.stderr, flush=True)
     def median(values):
         return statistics.median(values) if values else float("nan")

@@ -7,47 +7,29 @@ Runs the first `--steps` steps of the 3-D Taylor impact (examples/taylor-3d) wit
 plugin in turn, alternating A B A B ... so that a shared, noisy machine affects both
 alike, and reports particle-steps per second and the time in the pair style, with the
 ratio B/A of the medians. The LAMMPS executable of the lammps wheel is run directly
-with `plugin load`, so the installed plugin is not picked up.
+(sphexlo.launch.run_lmp) with only the given plugin on LAMMPS_PLUGIN_PATH, so the
+installed plugin is not picked up.
 """
 
 import argparse
 import os
-import re
 import statistics
-import subprocess
-import sys
 import tempfile
 
-import lammps
+from sphexlo.launch import loop_time, run_lmp, section_time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLE = os.path.join(HERE, "..", "examples", "taylor-3d", "in.taylor3d")
-POTENTIALS = os.path.abspath(os.path.join(HERE, "..", "potentials"))
-
-
-def scene(plugin, steps, extra, material):
-    text = open(EXAMPLE).read().split("# stop once the bar is at rest")[0]
-    text = text.replace("../../potentials/", POTENTIALS + "/")
-    if extra:
-        text = text.replace("alpha 1.0 beta 1.0", f"alpha 1.0 beta 1.0 {extra}")
-    text = text.replace("${material}", material)
-    return f"plugin load {plugin}\n" + text + f"run {steps}\n"
 
 
 def run_once(plugin, args, workdir):
-    path = os.path.join(workdir, "in.speed")
-    with open(path, "w") as f:
-        f.write(scene(plugin, args.steps, args.extra, args.material))
-    exe = os.path.join(os.path.dirname(lammps.__file__), "lmp")
-    env = dict(os.environ)
-    env.pop("LAMMPS_PLUGIN_PATH", None)
-    env["LD_LIBRARY_PATH"] = os.path.join(sys.prefix, "lib") + ":" + env.get("LD_LIBRARY_PATH", "")
-    out = subprocess.run([exe, "-in", path, "-log", "none", "-var", "refine", str(args.refine)],
-                         capture_output=True, text=True, cwd=workdir, env=env, check=True).stdout
-    loop = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", out)[-1]
-    pair = re.findall(r"^Pair\s+\|\s+([0-9.eE+-]+)", out, re.M)[-1]
-    seconds, nsteps, natoms = float(loop[0]), int(loop[1]), int(loop[2])
-    return natoms * nsteps / seconds, float(pair), natoms
+    """The first `--steps` steps of the example with one plugin build (its variables
+    refine, nsteps, pair_options, material)."""
+    variables = {"refine": args.refine, "nsteps": args.steps, "pair_options": args.extra,
+                 "material": args.material, "dumpfile": os.path.join(workdir, "dump.speed")}
+    out = run_lmp(EXAMPLE, variables, plugin=plugin).output
+    seconds, nsteps, natoms = loop_time(out)
+    return natoms * nsteps / seconds, section_time(out, "Pair"), natoms
 
 
 def main():

@@ -35,6 +35,8 @@ import sys
 import tempfile
 from fractions import Fraction
 
+from sphexlo.launch import loop_time, run_lmp
+
 import taylor_validation as tv
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -60,13 +62,13 @@ def code_variables(code, refine, workdir):
 
 def run_case(code, refine, workdir, nprocs=1, nsteps=None):
     """One Taylor run of `code` at `refine`; returns a dict of the measured values."""
-    script = tv.example_script(INPUTS[code], workdir)
     variables = code_variables(code, refine, workdir)
     if nsteps is not None:
         variables["nsteps"] = nsteps
-    out, wall, peak, cpu = tv.run_lammps(script, variables, workdir, nprocs)
+    result = run_lmp(tv.example(INPUTS[code]), variables, nprocs=nprocs, measure=True)
+    out, wall, peak, cpu = result.output, result.wall, result.peak_mb, result.cpu
     values = tv.taylor_line(out)
-    loop, steps, atoms = tv.loop_time(out)
+    loop, steps, atoms = loop_time(out)
     values.setdefault("simulated", values["particles"])
     return {"code": code, "refine": refine, "nprocs": nprocs, "along": 30 * refine,
             "particles": int(values["particles"]), "simulated": atoms, "steps": steps,

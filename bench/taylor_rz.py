@@ -12,10 +12,9 @@ refine 16 about half an hour.
 
 import argparse
 import os
-import subprocess
-import sys
 import tempfile
-import time
+
+from sphexlo.launch import print_values, run_lmp
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLE = os.path.join(HERE, "..", "examples", "taylor-rz")
@@ -24,21 +23,14 @@ REFERENCE_3D = {"length_mm": 23.19, "footprint_mm": 19.52, "wall_s": 23 * 60.0}
 
 def run(refine, variables, workdir):
     """One run of the example; returns the numbers of its TAYLOR line and the wall time."""
-    lmp = os.path.join(os.path.dirname(sys.executable), "lmp")
-    cmd = [lmp, "-in", os.path.join(EXAMPLE, "in.taylor-rz"), "-log", "none",
-           "-var", "refine", str(refine), "-var", "dumpfile", os.path.join(workdir, f"dump.r{refine}")]
+    values = {"refine": refine, "dumpfile": os.path.join(workdir, f"dump.r{refine}")}
     for assignment in variables:
         name, value = assignment.split("=", 1)
-        cmd += ["-var", name, value]
-    start = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=EXAMPLE)
-    if proc.returncode != 0:
-        tail = "\n".join((proc.stdout + proc.stderr).splitlines()[-15:])
-        raise RuntimeError(f"refine {refine} failed:\n{tail}")
-    line = [l for l in proc.stdout.splitlines() if l.startswith("TAYLOR")][-1].split()
-    values = dict(zip(line[1::2], map(float, line[2::2])))
-    values.update(refine=refine, wall_s=time.perf_counter() - start)
-    return values
+        values[name] = value
+    result = run_lmp(os.path.join(EXAMPLE, "in.taylor-rz"), values)
+    line = print_values(result.output, "TAYLOR")
+    line.update(refine=refine, wall_s=result.wall)
+    return line
 
 
 def main():
