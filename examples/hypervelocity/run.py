@@ -61,10 +61,10 @@ def read_last_frame(path):
 def debris_metrics(frame, dx, tplate=TPLATE, rho0=RHO0):
     """Debris cloud length and diameter and hole diameter (m) of a final frame.
 
-    ``frame`` has the columns type, x, y, z and c_s[1] (density) of in.hypervelocity;
+    ``frame`` has the columns type, x, y, z and rho (density) of in.hypervelocity;
     the definitions are those of the module docstring."""
     x, y, z = frame["x"], frame["y"], frame["z"]
-    rho, kind = frame["c_s[1]"], frame["type"]
+    rho, kind = frame["rho"], frame["type"]
     r = np.hypot(x, y)
     rear = -tplate
     cloud = z < rear - dx

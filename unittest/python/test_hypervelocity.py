@@ -31,7 +31,7 @@ def test_hypervelocity_scene_runs_without_nan(tmp_path):
     assert rows[-1, 0] == 300
     energy = rows[:, 5]
     frame = read_dump(tmp_path / "dump.hv")
-    failed = frame["c_s[4]"].mean()
+    failed = frame["damage"].mean()
     vz = frame["vz"][frame["type"] == 1].mean()
     print(f"{len(frame['x'])} particles, energy drift {energy[-1] / energy[0] - 1:+.1e}, "
           f"failed fraction {failed:.3f}, projectile mean vz {vz:.0f} m/s")

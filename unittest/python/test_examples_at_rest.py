@@ -1,0 +1,58 @@
+"""Every example runs at speed 0 (a body at rest): its variable formulas divide by no
+zero, its result line says nothing moved. At the default speed the formulas give the
+same numbers as before (the reference energy is the impact's kinetic energy itself)."""
+
+import os
+import re
+import shutil
+
+import pytest
+
+from conftest import REPO, run_lmp
+
+# example folder, input, variables that keep the run short, result line tag
+CASES = [
+    ("taylor-3d", "in.taylor3d", {}, "TAYLOR"),
+    ("taylor-2d", "in.taylor2d", {}, "TAYLOR"),
+    ("taylor-rz", "in.taylor-rz", {}, "TAYLOR"),
+    ("contact", "in.rings", {"t_end": 2.0e-6}, "RINGS"),
+    ("contact", "in.projectile", {"t_end": 1.0e-6}, "PROJECTILE"),
+    ("plate-impact", "in.plate_impact", {"t_end": 2.0e-7}, None),
+    ("hypervelocity", "in.hypervelocity", {"layers": 4, "rplate": 12.0e-3, "nmax": 20}, None),
+]
+
+
+@pytest.fixture(scope="module")
+def tree(tmp_path_factory):
+    """A copy of examples/ and potentials/ (the inputs name ../../potentials/...)."""
+    root = tmp_path_factory.mktemp("examples_at_rest")
+    shutil.copytree(os.path.join(REPO, "examples"), root / "examples",
+                    ignore=shutil.ignore_patterns("dump.*", "log.*", "*.png"))
+    shutil.copytree(os.path.join(REPO, "potentials"), root / "potentials")
+    return root
+
+
+@pytest.mark.parametrize("folder,name,variables,tag", CASES, ids=[c[1] for c in CASES])
+def test_example_runs_at_speed_zero(tree, folder, name, variables, tag):
+    cwd = tree / "examples" / folder
+    out = run_lmp(name, variables=dict(variables, speed=0.0), cwd=cwd)
+    assert "Divide by 0" not in out and "ERROR" not in out
+    if tag is None:
+        return
+    line = [l for l in out.splitlines() if l.startswith(tag + " ")][-1]
+    values = dict(zip(line.split()[1::2], line.split()[2::2]))
+    for key in ("keratio", "ke_ratio", "balance", "py_change", "v_left", "v_rod"):
+        if key in values:
+            assert float(values[key]) == 0.0, (key, line)
+    if tag == "TAYLOR":
+        # at rest the bar stops at the first check of fix halt (step 50): ratios of 0
+        assert values["steps"] == "50"
+
+
+def test_reference_energy_is_the_impact_energy_at_the_default_speed():
+    """The ratios divide by v_eref = ternary(v_ke0>0.0,v_ke0,...): the impact's kinetic
+    energy itself whenever it is not zero, so the default runs are unchanged."""
+    for folder, name, *_ in CASES[:5]:
+        text = open(os.path.join(REPO, "examples", folder, name)).read()
+        assert re.search(r"variable\s+eref\s+equal\s+ternary\(v_ke0>0\.0,v_ke0,", text), name
+        assert "/v_ke0" not in text, name
