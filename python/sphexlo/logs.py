@@ -258,27 +258,30 @@ def materials(path):
     return found
 
 
-def log_for_dump(dump, names=("log.lammps",)):
-    """The log of the run that wrote a dump: a log next to it whose command echo has a
-    ``dump`` or ``write_dump`` command with the dump's file name.
+def log_for_dump(dump):
+    """The log of the run that wrote a dump: ``log.lammps`` or another ``log.*`` file
+    next to it whose command echo has a ``dump`` or ``write_dump`` command with the
+    dump's file name.
 
     Parameters
     ----------
     dump : str or path-like
         Dump file.
-    names : sequence of str, optional
-        Log file names to look for in the dump's directory.
 
     Returns
     -------
     str or None
     """
+    import glob
+
     directory = os.path.dirname(os.path.abspath(dump))
     base = os.path.basename(dump)
     pattern = re.compile(r"^\s*(dump|write_dump)\s.*?(\S*/)?" + re.escape(base) + r"(\s|$)")
-    for name in names:
-        log = os.path.join(directory, name)
-        if not os.path.isfile(log):
+    candidates = [os.path.join(directory, "log.lammps")]
+    candidates += sorted(p for p in glob.glob(os.path.join(directory, "log.*"))
+                         if p not in candidates)
+    for log in candidates:
+        if not os.path.isfile(log) or log == os.path.abspath(dump):
             continue
         with open(log, errors="replace") as f:
             if any(pattern.match(line) for line in f):
