@@ -40,12 +40,12 @@ def test_artificial_stress_keeps_the_plane_strain_foot_on_the_wall(tmp_path):
 def test_artificial_stress_zero_is_off(tmp_path):
     """epsilon = 0 must be bitwise the run without the keyword."""
     base = open(TAYLOR2D).read().replace("../../potentials/iron.sphexlo", IRON)
-    base = base.replace("run             1000000", "run             300")
     outs = []
     for name, option in (("none", ""), ("zero", "artificial_stress 0.0 4")):
         script = tmp_path / f"in.{name}"
         script.write_text(base.replace("artificial_stress 0.3 4", option))
-        run_lmp(str(script), 1, {"dumpfile": tmp_path / f"{name}.dump"}, cwd=tmp_path)
+        run_lmp(str(script), 1, {"dumpfile": tmp_path / f"{name}.dump", "nsteps": 300},
+                cwd=tmp_path)
         outs.append(read_dump(tmp_path / f"{name}.dump"))
-    for key in ("x", "y", "vx", "vy", "c_s[1]", "c_s[4]"):
+    for key in ("x", "y", "vx", "vy", "rho", "sxx"):
         assert np.array_equal(outs[0][key], outs[1][key]), key

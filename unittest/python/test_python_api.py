@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from sphexlo import analysis, taylor
+from sphexlo.fields import STANDARD
 from sphexlo.run import FIELDS, Scene, replace_pair_coeff
 
 from conftest import IRON, REPO, mpirun_executable
@@ -177,7 +178,7 @@ def test_mdanalysis_reads_the_taylor_dumps(tmp_path, script, dx, dimension, t_en
     # the dump's 8 digits
     np.testing.assert_allclose(frame["x"], fields["x"], rtol=0, atol=1e-7 * np.abs(fields["x"]).max())
     np.testing.assert_allclose(frame["v"], fields["v"], rtol=0, atol=1e-7 * 221.0)
-    for name in FIELDS:
+    for name in STANDARD:  # the fields the examples dump
         scale = max(np.abs(fields[name]).max(), 1e-30)
         np.testing.assert_allclose(frame[name], fields[name], rtol=0, atol=1e-7 * scale, err_msg=name)
     if dimension == 2:
@@ -332,4 +333,4 @@ def test_cli_run_analyze_plot(tmp_path):
     out = sphexlo_cli("run", tmp_path / "missing.in")
     assert out.returncode == 1 and "not found" in out.stderr
     out = sphexlo_cli("plot", "final.dump", "--field", "nope", cwd=tmp_path)
-    assert out.returncode == 1 and "no field 'nope'" in out.stderr
+    assert out.returncode == 1 and "--field nope: no such column" in out.stderr

@@ -148,10 +148,11 @@ def test_taylor_reference_run(tmp_path, viscosity):
     that dropped the mirror of material in tension; the contact rule keeps the
     mirror of every particle that moves towards the wall."""
     text = open(TAYLOR).read().replace("../../potentials/iron.sphexlo", IRON)
-    text = text.replace("alpha 1.0 beta 1.0", viscosity)
     script = tmp_path / "in.taylor"
     script.write_text(text)
-    out = run_lmp(str(script), 1, {"dumpfile": tmp_path / "final.dump"}, cwd=tmp_path)
+    words = viscosity.split()
+    variables = {"dumpfile": tmp_path / "final.dump", words[0]: words[1], words[2]: words[3]}
+    out = run_lmp(str(script), 1, variables, cwd=tmp_path)
     line = [l for l in out.splitlines() if l.startswith("TAYLOR")][-1].split()
     values = dict(zip(line[1::2], map(float, line[2::2])))
     print(values)
