@@ -225,7 +225,7 @@ def test_iter_dump_reads_every_frame(tmp_path):
     assert frames[0]["rho"].min() == frames[0]["rho"].max() == 7850.0
     np.testing.assert_allclose(frames[-1]["x"], last["x"], rtol=1e-5, atol=1e-12)
     np.testing.assert_allclose(frames[-1]["v"], last["v"], rtol=1e-5, atol=1e-6)
-    with pytest.raises(ValueError, match="3 field names for 8 compute columns"):
+    with pytest.raises(ValueError, match="3 field names for 8 unnamed compute columns"):
         analysis.read_dump(tmp_path / "frames.dump", fields="rho p e")
 
 
