@@ -11,7 +11,12 @@ import pytest
 
 from sphexlo import launch
 
-from conftest import lmp_executable
+from conftest import lmp_executable, mpirun_executable
+
+CONSOLE_SCRIPT = os.path.join(os.path.dirname(sys.executable), "sphexlo-lmp")
+# the module, and the console script that pip installs for it
+COMMANDS = [[sys.executable, "-m", "sphexlo.launch"]] + \
+    ([[CONSOLE_SCRIPT]] if os.path.exists(CONSOLE_SCRIPT) else [])
 
 LONG_RUN = """units lj
 region box block 0 1 0 1 0 1
@@ -56,10 +61,11 @@ def _script(tmp_path, name):
     return str(path)
 
 
-def test_sphexlo_lmp_is_lammps_itself_and_kill_9_leaves_nothing(tmp_path):
+@pytest.mark.parametrize("command", COMMANDS, ids=[os.path.basename(c[-1]) for c in COMMANDS])
+def test_sphexlo_lmp_is_lammps_itself_and_kill_9_leaves_nothing(tmp_path, command):
     script = _script(tmp_path, "in.sphexlo_lmp_kill_test")
-    proc = subprocess.Popen([sys.executable, "-m", "sphexlo.launch", "-in", script, "-log",
-                             "none", "-screen", "none"], cwd=tmp_path)
+    proc = subprocess.Popen(command + ["-in", script, "-log", "none", "-screen", "none"],
+                            cwd=tmp_path)
     try:
         # after the exec, the process started is the LAMMPS binary, with the same PID
         exe = _wait_for(lambda: os.path.realpath(f"/proc/{proc.pid}/exe")
@@ -117,6 +123,17 @@ def test_sphexlo_lmp_runs_an_input_and_reports_a_missing_binary(tmp_path, monkey
     assert out.returncode == 0 and "STYLE OK" in out.stdout, out.stdout[-2000:]
     monkeypatch.setattr(launch, "binary", lambda: str(tmp_path / "no-such-lmp"))
     assert launch.main(["-h"]) == 1
+
+
+def test_sphexlo_lmp_under_mpirun(tmp_path):
+    styles = tmp_path / "in.styles"
+    styles.write_text("units si\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n"
+                      "pair_style sph/exlo 1.0\nprint 'STYLE OK'\n")
+    out = subprocess.run([mpirun_executable(), "-np", "2"] + COMMANDS[-1] +
+                         ["-in", str(styles), "-log", "none"], cwd=tmp_path,
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stdout[-2000:] + out.stderr[-2000:]
+    assert "1 by 1 by 2 MPI processor grid" in out.stdout and "STYLE OK" in out.stdout
 
 
 def test_run_lmp_and_the_output_parsers(tmp_path):
