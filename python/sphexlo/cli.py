@@ -27,6 +27,11 @@ def _add_fields_option(parser):
                         "dump_modify colname need none)")
 
 
+def _add_dimension_option(parser):
+    parser.add_argument("--dimension", type=int, choices=(2, 3),
+                        help="2 or 3 (default: 2 if the particles lie in a plane z = const)")
+
+
 def _add_material_options(parser):
     parser.add_argument("--material", help="material of the run, for the reference rows "
                         "(default: from the pair_coeff command of a log.lammps next to the "
@@ -67,8 +72,7 @@ def _parser():
     _add_fields_option(ana)
     ana.add_argument("--taylor", type=float, metavar="DX",
                      help="Taylor-impact metrics (final length, footprint) for spacing DX")
-    ana.add_argument("--dimension", type=int, choices=(2, 3),
-                     help="2 or 3 (default: 2 if the particles lie in a plane z = const)")
+    _add_dimension_option(ana)
     _add_material_options(ana)
 
     plot = sub.add_parser("plot", help="PNG of the energy history (log) or of a field (dump)")
@@ -81,15 +85,13 @@ def _parser():
     _add_fields_option(plot)
     plot.add_argument("--taylor", type=float, metavar="DX",
                       help="plot the Taylor-impact profile of the dump for spacing DX")
-    plot.add_argument("--dimension", type=int, choices=(2, 3),
-                      help="2 or 3 (default: 2 if the particles lie in a plane z = const)")
+    _add_dimension_option(plot)
 
     tay = sub.add_parser("taylor", help="final length, footprint and profile of a Taylor-impact dump")
     tay.add_argument("dump", help="LAMMPS dump custom file with x y z (the last complete "
                      "frame is used)")
     tay.add_argument("--dx", type=float, required=True, help="initial particle spacing")
-    tay.add_argument("--dimension", type=int, choices=(2, 3),
-                     help="2 or 3 (default: 2 if the particles lie in a plane z = const)")
+    _add_dimension_option(tay)
     tay.add_argument("--plot", help="write the profile plot to this PNG file")
     _add_material_options(tay)
     return parser

@@ -117,7 +117,6 @@ def scan(path):
                 elif line.startswith("ITEM: ATOMS"):
                     if columns is None:
                         columns = line.split()[2:]
-                    ncolumns = len(line.split()) - 2
                     state = "atoms"
                     if natoms == 0:
                         frames.append(FrameInfo(step, natoms, 0, True))
@@ -134,7 +133,7 @@ def scan(path):
                 natoms = _int(line)
             elif state == "atoms":
                 # a line cut short (the file ends inside it) is not an atom line
-                if line.endswith("\n") and len(line.split()) == ncolumns:
+                if line.endswith("\n"):
                     atoms += 1
                 if natoms is not None and atoms == natoms:
                     frames.append(FrameInfo(step, natoms, atoms, True))
