@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from sphexlo import analysis, taylor
+from sphexlo.fields import STANDARD
 from sphexlo.run import FIELDS, Scene, replace_pair_coeff
 
 from conftest import IRON, REPO, mpirun_executable
@@ -177,7 +178,7 @@ def test_mdanalysis_reads_the_taylor_dumps(tmp_path, script, dx, dimension, t_en
     # the dump's 8 digits
     np.testing.assert_allclose(frame["x"], fields["x"], rtol=0, atol=1e-7 * np.abs(fields["x"]).max())
     np.testing.assert_allclose(frame["v"], fields["v"], rtol=0, atol=1e-7 * 221.0)
-    for name in FIELDS:
+    for name in STANDARD:  # the fields the examples dump
         scale = max(np.abs(fields[name]).max(), 1e-30)
         np.testing.assert_allclose(frame[name], fields[name], rtol=0, atol=1e-7 * scale, err_msg=name)
     if dimension == 2:
@@ -224,7 +225,7 @@ def test_iter_dump_reads_every_frame(tmp_path):
     assert frames[0]["rho"].min() == frames[0]["rho"].max() == 7850.0
     np.testing.assert_allclose(frames[-1]["x"], last["x"], rtol=1e-5, atol=1e-12)
     np.testing.assert_allclose(frames[-1]["v"], last["v"], rtol=1e-5, atol=1e-6)
-    with pytest.raises(ValueError, match="3 field names for 8 compute columns"):
+    with pytest.raises(ValueError, match="3 field names for 8 unnamed compute columns"):
         analysis.read_dump(tmp_path / "frames.dump", fields="rho p e")
 
 
@@ -332,4 +333,4 @@ def test_cli_run_analyze_plot(tmp_path):
     out = sphexlo_cli("run", tmp_path / "missing.in")
     assert out.returncode == 1 and "not found" in out.stderr
     out = sphexlo_cli("plot", "final.dump", "--field", "nope", cwd=tmp_path)
-    assert out.returncode == 1 and "no field 'nope'" in out.stderr
+    assert out.returncode == 1 and "--field nope: no such column" in out.stderr
