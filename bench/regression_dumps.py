@@ -13,13 +13,11 @@ floating-point sum shows round-off grown over the run.
 
 import argparse
 import os
-import subprocess
-import sys
 import tempfile
 
 import numpy as np
 
-import lammps
+from sphexlo.launch import run_lmp
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLES = os.path.abspath(os.path.join(HERE, "..", "examples"))
@@ -35,27 +33,23 @@ CASES = {
     "contact-projectile": ("contact/in.projectile", {}),
     "hypervelocity": ("hypervelocity/in.hypervelocity", {"layers": "4"}),
 }
-COLUMNS = "x y z vx vy vz f_int[1] f_int[2] f_int[3] f_int[4] f_int[5] f_int[6] f_int[7] f_int[8] f_int[9]"
+COLUMNS = "x y z vx vy vz " + " ".join(f"f_int[{k}]" for k in range(1, 10))
 
 
 def run(plugin, case, ranks, workdir):
+    """The final state of every atom of one scene, sorted by atom ID: the example is
+    included unchanged from a folder two levels below workdir, where ../../potentials
+    leads to the shipped material files, and its dump goes into workdir."""
     path, variables = CASES[case]
-    text = open(os.path.join(EXAMPLES, path)).read().replace("../../potentials/", POTENTIALS + "/")
-    script = os.path.join(workdir, "in.scene")
+    scene_dir = os.path.join(workdir, "examples", "scene")
+    os.makedirs(scene_dir)
+    os.symlink(POTENTIALS, os.path.join(workdir, "potentials"))
     final = os.path.join(workdir, "final.dump")
+    script = os.path.join(scene_dir, "in.scene")
     with open(script, "w") as f:
-        f.write(f"plugin load {plugin}\n{text}\n")
+        f.write(f"include {os.path.join(EXAMPLES, path)}\n")
         f.write(f"write_dump all custom {final} id {COLUMNS} modify sort id format float %.17g\n")
-    exe = os.path.join(os.path.dirname(lammps.__file__), "lmp")
-    env = dict(os.environ)
-    env.pop("LAMMPS_PLUGIN_PATH", None)
-    env["LD_LIBRARY_PATH"] = os.path.join(sys.prefix, "lib") + ":" + env.get("LD_LIBRARY_PATH", "")
-    cmd = [exe, "-in", script, "-log", "none", "-screen", "none"]
-    for name, value in variables.items():
-        cmd += ["-var", name, value]
-    if ranks > 1:
-        cmd = [os.path.join(sys.prefix, "bin", "mpirun"), "-np", str(ranks)] + cmd
-    subprocess.run(cmd, cwd=workdir, env=env, check=True)
+    run_lmp(script, variables, nprocs=ranks, plugin=plugin)
     return np.loadtxt(final, skiprows=9)
 
 
