@@ -51,7 +51,7 @@ MieGruneisenEOS::MieGruneisenEOS(double rho0, ParamList &params) : EquationOfSta
   require_nonnegative(gamma0_, "eos mie-gruneisen gamma");
   if (!(limit > 0.0 && limit < 1.0))
     throw MaterialError("eos mie-gruneisen compression_limit must be in (0,1), got " +
-                        std::to_string(limit));
+                        format_number(limit));
   // s <= 1 has no Hugoniot singularity; the guard is then never reached
   mu_max_ = (s_ > 1.0) ? limit / (s_ - 1.0) : HUGE_VAL;
 }
@@ -109,7 +109,7 @@ TaitEOS::TaitEOS(double rho0, ParamList &params) : EquationOfState(rho0)
   params.finish();
   require_positive(c0_, "eos tait c0");
   if (!(gamma_ >= 1.0))
-    throw MaterialError("eos tait gamma must be >= 1, got " + std::to_string(gamma_));
+    throw MaterialError("eos tait gamma must be >= 1, got " + format_number(gamma_));
   B_ = rho0_ * c0_ * c0_ / gamma_;
 }
 
@@ -133,7 +133,7 @@ IdealGasEOS::IdealGasEOS(double rho0, ParamList &params) : EquationOfState(rho0)
   c0_ = params.require("c0");
   params.finish();
   if (!(gamma_ > 1.0))
-    throw MaterialError("eos ideal-gas gamma must be > 1, got " + std::to_string(gamma_));
+    throw MaterialError("eos ideal-gas gamma must be > 1, got " + format_number(gamma_));
   require_positive(c0_, "eos ideal-gas c0");
 }
 
@@ -174,7 +174,7 @@ TillotsonEOS::TillotsonEOS(double rho0, ParamList &params) : EquationOfState(rho
   require_nonnegative(Eiv_, "eos tillotson Eiv");
   if (!(Ecv_ > Eiv_))
     throw MaterialError("eos tillotson Ecv must be greater than Eiv, got Ecv " +
-                        std::to_string(Ecv_) + " and Eiv " + std::to_string(Eiv_));
+                        format_number(Ecv_) + " and Eiv " + format_number(Eiv_));
   c0_ = std::sqrt(A_ / rho0_);
 }
 

@@ -24,7 +24,7 @@ PressureCutoff::PressureCutoff(ParamList &params)
   params.finish();
   if (!(pmin_ < 0.0))
     throw MaterialError("failure pmin: pmin must be negative (a tension), got " +
-                        std::to_string(pmin_));
+                        format_number(pmin_));
   require_positive(epsp_max_, "failure pmin epsp_max");
 }
 

@@ -7,8 +7,10 @@
 #include "sph_exlo_params.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 namespace SPHExlo_NS {
 
@@ -19,6 +21,12 @@ double Material::reference_longitudinal_speed() const
 }
 
 namespace {
+  // the UTF-8 encoding of U+FEFF, which some editors write at the start of a text file
+  const std::string BYTE_ORDER_MARK = "\xEF\xBB\xBF";
+
+  // the keywords of a block line that may be given once
+  const char *const BLOCK_KEYWORDS[] = {"units", "density", "eos", "strength", "failure"};
+
   std::vector<std::string> split_words(const std::string &line)
   {
     std::vector<std::string> words;
@@ -35,7 +43,7 @@ namespace {
     bool has_density = false;
     std::vector<std::string> eos_words, strength_words, failure_words;
     int eos_line = 0, strength_line = 0, failure_line = 0;
-    std::vector<std::string> seen;    // block keywords already given
+    std::unordered_map<std::string, int> seen;    // block keyword -> line it was given on
   };
 
   std::string where(const std::string &source, int line)
@@ -43,51 +51,102 @@ namespace {
     return source + ":" + std::to_string(line) + ": ";
   }
 
+  // build one model from its line's words (style, key, value, ...); errors are
+  // reported at that line
+  template <class Model, class Make>
+  std::unique_ptr<Model> build(const std::vector<std::string> &words, const char *family,
+                               const std::string &prefix, Make make)
+  {
+    const std::string style = words.empty() ? "none" : words[0];
+    try {
+      std::vector<std::string> args;
+      if (!words.empty()) args.assign(words.begin() + 1, words.end());
+      ParamList params(std::string(family) + " " + printable(style), args);
+      return make(style, params);
+    } catch (MaterialError &e) {
+      throw MaterialError(prefix + e.what());
+    }
+  }
+
+  // Every parameter is finite, but products of them need not be: c0 = 1e200 passes every
+  // bound and has an infinite c0^2, Tait's gamma = 1e30 gives an infinite pressure at
+  // 1.1 rho0. Evaluate the models where a run starts (rho0 / 2 to 2 rho0, specific energy
+  // 0 and c0^2) and refuse the material if anything is not finite, at the model's line.
+  void check_reference_state(const Material &m, const std::string &eos_prefix,
+                             const std::string &strength_prefix)
+  {
+    const EquationOfState &eos = *m.eos;
+    const std::string me = eos_prefix + "eos " + eos.style() + ": ";
+    const double c0 = eos.reference_sound_speed();
+    if (!(c0 > 0.0 && std::isfinite(c0 * c0)))
+      throw MaterialError(me + "reference sound speed " + format_number(c0) +
+                          " is out of range (its square is not a finite positive number)");
+    if (!std::isfinite(2.0 * m.rho0))
+      throw MaterialError(me + "density " + format_number(m.rho0) + " is out of range");
+    for (double eta : {0.5, 0.9, 1.0, 1.1, 2.0})
+      for (double e : {0.0, c0 * c0}) {
+        const double rho = eta * m.rho0;
+        const double p = eos.pressure(rho, e);
+        const double c2 = eos.sound_speed_sq(rho, e);
+        if (!std::isfinite(p) || !(c2 > 0.0 && std::isfinite(c2)))
+          throw MaterialError(me + "a parameter is out of range: at density " +
+                              format_number(rho) + " (" + format_number(eta) +
+                              " rho0) and specific energy " + format_number(e) +
+                              " the pressure is " + format_number(p) +
+                              " and the squared sound speed " + format_number(c2));
+      }
+    const StrengthModel &strength = *m.strength;
+    const std::string sme = strength_prefix + "strength " + strength.style() + ": ";
+    const double cl = m.reference_longitudinal_speed();
+    if (!std::isfinite(cl))
+      throw MaterialError(sme + "shear modulus " + format_number(strength.shear_modulus()) +
+                          " is out of range for density " + format_number(m.rho0) +
+                          " (the longitudinal sound speed is not finite)");
+    const double yield = strength.flow_stress(PlasticState());
+    if (!(yield >= 0.0))
+      throw MaterialError(sme + "the initial flow stress " + format_number(yield) +
+                          " is not a non-negative number");
+  }
+
   void finish_material(PendingMaterial &p, const std::string &source, int end_line,
+                       std::unordered_map<std::string, int> &defined,
                        std::vector<Material> &out)
   {
-    const std::string prefix = where(source, p.first_line) + "material " + p.mat.name + ": ";
+    const std::string name = "material " + printable(p.mat.name) + ": ";
+    const std::string prefix = where(source, p.first_line) + name;
     if (p.mat.units.empty()) throw MaterialError(prefix + "missing 'units' line");
     if (!p.has_density) throw MaterialError(prefix + "missing 'density' line");
     if (p.eos_words.empty()) throw MaterialError(prefix + "missing 'eos' line");
-    try {
-      std::vector<std::string> args(p.eos_words.begin() + 1, p.eos_words.end());
-      ParamList params("eos " + p.eos_words[0], args);
-      p.mat.eos = make_eos(p.eos_words[0], p.mat.rho0, params);
-    } catch (MaterialError &e) {
-      throw MaterialError(where(source, p.eos_line) + "material " + p.mat.name + ": " +
-                          e.what());
-    }
-    try {
-      if (p.strength_words.empty()) {
-        ParamList none("strength none", {});
-        p.mat.strength = make_strength("none", none);
-      } else {
-        std::vector<std::string> args(p.strength_words.begin() + 1, p.strength_words.end());
-        ParamList params("strength " + p.strength_words[0], args);
-        p.mat.strength = make_strength(p.strength_words[0], params);
-      }
-    } catch (MaterialError &e) {
-      throw MaterialError(where(source, p.strength_line) + "material " + p.mat.name + ": " +
-                          e.what());
-    }
-    try {
-      if (p.failure_words.empty()) {
-        ParamList none("failure none", {});
-        p.mat.failure = make_failure("none", none);
-      } else {
-        std::vector<std::string> args(p.failure_words.begin() + 1, p.failure_words.end());
-        ParamList params("failure " + p.failure_words[0], args);
-        p.mat.failure = make_failure(p.failure_words[0], params);
-      }
-    } catch (MaterialError &e) {
-      throw MaterialError(where(source, p.failure_line) + "material " + p.mat.name + ": " +
-                          e.what());
-    }
-    for (const auto &m : out)
-      if (m.name == p.mat.name)
-        throw MaterialError(where(source, end_line) + "material " + p.mat.name +
-                            " defined twice");
+    const double rho0 = p.mat.rho0;
+    p.mat.eos = build<EquationOfState>(
+        p.eos_words, "eos", where(source, p.eos_line) + name,
+        [rho0](const std::string &style, ParamList &params) {
+          return make_eos(style, rho0, params);
+        });
+    p.mat.strength = build<StrengthModel>(p.strength_words, "strength",
+                                          where(source, p.strength_line) + name, make_strength);
+    p.mat.failure = build<FailureModel>(p.failure_words, "failure",
+                                        where(source, p.failure_line) + name, make_failure);
+    check_reference_state(p.mat, where(source, p.eos_line) + name,
+                          where(source, p.strength_line) + name);
+
+    // a yield stress of the order of the shear modulus is no metal, ceramic or polymer
+    // (Y/G is 1e-3 to 1e-2 for metals; the theoretical shear strength is about G/10): a
+    // wrong exponent or a value in other units. Legal, so a warning only.
+    const StrengthModel &strength = *p.mat.strength;
+    const double yield = strength.flow_stress(PlasticState());
+    if (strength.has_deviator() && std::isfinite(yield) && yield > strength.shear_modulus())
+      p.mat.warnings.push_back(where(source, p.strength_line) + name + "strength " +
+                               strength.style() + ": yield stress " + format_number(yield) +
+                               " is above the shear modulus " +
+                               format_number(strength.shear_modulus()) +
+                               " (check the exponents and the units)");
+
+    const auto first = defined.emplace(p.mat.name, end_line);
+    if (!first.second)
+      throw MaterialError(where(source, end_line) + "material " + printable(p.mat.name) +
+                          " defined twice (first definition ends at line " +
+                          std::to_string(first.first->second) + ")");
     out.push_back(std::move(p.mat));
   }
 }    // namespace
@@ -95,7 +154,9 @@ namespace {
 std::vector<Material> parse_material_text(const std::string &text, const std::string &source)
 {
   std::vector<Material> materials;
-  std::istringstream in(text);
+  std::unordered_map<std::string, int> defined;    // material name -> line of its 'end'
+  const bool bom = text.compare(0, BYTE_ORDER_MARK.size(), BYTE_ORDER_MARK) == 0;
+  std::istringstream in(bom ? text.substr(BYTE_ORDER_MARK.size()) : text);
   std::string line;
   int lineno = 0;
   bool inside = false;
@@ -110,7 +171,7 @@ std::vector<Material> parse_material_text(const std::string &text, const std::st
 
     if (!inside) {
       if (key != "material")
-        throw MaterialError(here + "expected 'material NAME', got '" + key + "'");
+        throw MaterialError(here + "expected 'material NAME', got '" + printable(key) + "'");
       if (words.size() != 2) throw MaterialError(here + "expected 'material NAME'");
       pending = PendingMaterial();
       pending.mat.name = words[1];
@@ -119,16 +180,17 @@ std::vector<Material> parse_material_text(const std::string &text, const std::st
       continue;
     }
 
-    const std::string inmat = here + "material " + pending.mat.name + ": ";
-    if (key == "units" || key == "density" || key == "eos" || key == "strength" ||
-        key == "failure") {
-      for (const auto &seen : pending.seen)
-        if (seen == key) throw MaterialError(inmat + "'" + key + "' given twice");
-      pending.seen.push_back(key);
-    }
+    const std::string inmat = here + "material " + printable(pending.mat.name) + ": ";
+    for (const char *keyword : BLOCK_KEYWORDS)
+      if (key == keyword) {
+        const auto first = pending.seen.emplace(key, lineno);
+        if (!first.second)
+          throw MaterialError(inmat + "'" + key + "' given twice (first on line " +
+                              std::to_string(first.first->second) + ")");
+      }
     if (key == "end") {
       if (words.size() != 1) throw MaterialError(inmat + "unexpected text after 'end'");
-      finish_material(pending, source, lineno, materials);
+      finish_material(pending, source, lineno, defined, materials);
       inside = false;
     } else if (key == "units") {
       if (words.size() != 2) throw MaterialError(inmat + "expected 'units STYLE'");
@@ -154,22 +216,28 @@ std::vector<Material> parse_material_text(const std::string &text, const std::st
     } else if (key == "material") {
       throw MaterialError(inmat + "missing 'end' before the next 'material'");
     } else {
-      throw MaterialError(inmat + "unknown keyword '" + key + "'");
+      throw MaterialError(inmat + "unknown keyword '" + printable(key) + "'");
     }
   }
   if (inside)
-    throw MaterialError(where(source, pending.first_line) + "material " + pending.mat.name +
-                        ": missing 'end'");
+    throw MaterialError(where(source, pending.first_line) + "material " +
+                        printable(pending.mat.name) + ": missing 'end'");
   if (materials.empty()) throw MaterialError(source + ": no material defined");
   return materials;
 }
 
 std::vector<Material> read_material_file(const std::string &path)
 {
-  std::ifstream in(path);
+  // an ifstream opens a directory without complaint and then reads nothing, which
+  // would be reported as a file without materials
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw MaterialError("material file " + path + " is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw MaterialError("cannot open material file " + path);
   std::stringstream buffer;
   buffer << in.rdbuf();
+  if (in.bad()) throw MaterialError("cannot read material file " + path);
   return parse_material_text(buffer.str(), path);
 }
 

@@ -13,8 +13,11 @@
 //     failure   pmin  pmin -1.5e9                  (optional; default none)
 //   end
 //
-// '#' starts a comment. Every problem is reported as a MaterialError naming the file
-// line and the offending keyword.
+// '#' starts a comment; a UTF-8 byte-order mark at the start of the text is skipped.
+// Every line of a block may appear at most once. Every problem is reported as a
+// MaterialError naming the file, the line and the offending keyword. What is legal but
+// suspicious (a yield stress above the shear modulus) is kept as a warning in
+// Material::warnings, for the LAMMPS style to print: the core prints nothing.
 
 #ifndef SPH_EXLO_MATERIAL_H
 #define SPH_EXLO_MATERIAL_H
@@ -36,6 +39,10 @@ struct Material {
   std::unique_ptr<EquationOfState> eos;
   std::unique_ptr<StrengthModel> strength;
   std::unique_ptr<FailureModel> failure;
+  // suspicious but legal parameters, each a complete message that names the file, the
+  // line and the material, e.g. "iron.sphexlo:5: material Fe: strength ...: yield stress
+  // 1e+11 is above the shear modulus 8e+10 ..."; empty for a sound material
+  std::vector<std::string> warnings;
 
   // longitudinal (P-wave) speed at the reference state sqrt((K + 4G/3)/rho0)
   double reference_longitudinal_speed() const;
@@ -44,7 +51,8 @@ struct Material {
 // parse the text of a material file; 'source' names it in error messages
 std::vector<Material> parse_material_text(const std::string &text, const std::string &source);
 
-// read and parse a file
+// read and parse a file; a path that cannot be opened, is a directory or cannot be read
+// is a MaterialError naming the path
 std::vector<Material> read_material_file(const std::string &path);
 
 }    // namespace SPHExlo_NS

@@ -20,8 +20,20 @@ class MaterialError : public std::runtime_error {
 };
 
 // strict conversion of a whole token to a finite double; throws MaterialError naming
-// the keyword when the token is not a number
+// the keyword when the token is not a number. Only decimal notation is accepted
+// (digits, one '.', an exponent after 'e' or 'E', signs): no hexadecimal floats, no
+// 'inf' or 'nan', nothing that overflows or underflows to zero
 double parse_number(const std::string &token, const std::string &what);
+
+// a word of the input as it may be shown in an error message: control characters and
+// bytes outside ASCII (a byte-order mark, a non-breaking space, a NUL) are written as
+// \xNN so that an invisible character is visible, and a word longer than 60 characters
+// is cut with '...'
+std::string printable(const std::string &word);
+
+// a number for a message, in the shortest of %g with 6 digits (1e-300 stays 1e-300,
+// where std::to_string would write 0.000000)
+std::string format_number(double value);
 
 // The "key value key value ..." list that follows a model name. Each model takes the
 // keys it knows with require()/optional(); finish() rejects whatever is left, so a

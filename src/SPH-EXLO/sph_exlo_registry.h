@@ -38,7 +38,8 @@ std::unique_ptr<Base> make_model(const ModelEntry<Base, Args...> (&table)[N],
     if (style == entry.style) return entry.creator(std::forward<Given>(given)...);
   std::string known;
   for (const auto &entry : table) known += std::string(" ") + entry.style;
-  throw MaterialError("unknown " + family + " style '" + style + "' (known:" + known + ")");
+  throw MaterialError("unknown " + family + " style '" + printable(style) + "' (known:" + known +
+                      ")");
 }
 
 template <class Base, class... Args, std::size_t N>

@@ -73,7 +73,7 @@ JohnsonCook::JohnsonCook(ParamList &params)
   require_positive(edot0_, me + "edot0");
   require_positive(troom_, me + "troom");
   if (!(tmelt_ > troom_))
-    throw MaterialError(me + "tmelt must be above troom, got " + std::to_string(tmelt_));
+    throw MaterialError(me + "tmelt must be above troom, got " + format_number(tmelt_));
 }
 
 double JohnsonCook::flow_stress(const PlasticState &state) const

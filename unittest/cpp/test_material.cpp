@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -150,6 +153,188 @@ TEST(MaterialFile, NonexistentFile)
   }
 }
 
+TEST(MaterialFile, DirectoryIsNotAFile)
+{
+  // an ifstream opens a directory and reads nothing: this was "no material defined"
+  const std::string path = SPHEXLO_SOURCE_DIR "/potentials";
+  try {
+    read_material_file(path);
+    FAIL() << "no MaterialError";
+  } catch (const MaterialError &e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find("is a directory"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("no material"), std::string::npos) << msg;
+  }
+}
+
+TEST(MaterialFile, ByteOrderMarkIsSkipped)
+{
+  const std::string bom = "\xEF\xBB\xBF";
+  std::string text;
+  for (const auto &s : ARMCO) text += s + "\n";
+  const auto mats = parse_material_text(bom + text, SOURCE);
+  ASSERT_EQ(mats.size(), 1u);
+  EXPECT_EQ(mats[0].name, "ArmcoIron");
+  // a comment first, and Windows line ends, as a Windows editor would save it
+  std::string crlf = bom + "# iron\r\n";
+  for (const auto &s : ARMCO) crlf += s + "\r\n";
+  EXPECT_EQ(parse_material_text(crlf, SOURCE).size(), 1u);
+  // line numbers are not shifted by the mark
+  EXPECT_TRUE(parse_fails(bom + lines({"material A", "  units si", "  densty 1", "end"}), 3,
+                          {"unknown keyword 'densty'"}));
+  // the same through a file
+  const std::string path = testing::TempDir() + "sphexlo_bom.sphexlo";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << bom << text;
+  }
+  EXPECT_EQ(read_material_file(path).size(), 1u);
+  std::remove(path.c_str());
+}
+
+TEST(MaterialFileErrors, InvisibleCharactersAreShown)
+{
+  // a byte-order mark anywhere but at the start (e.g. two files concatenated) is not
+  // skipped, but the message shows it instead of an invisible character
+  EXPECT_TRUE(parse_fails(lines({"# a", "\xEF\xBB\xBFmaterial A", "end"}), 2,
+                          {"got '\\xef\\xbb\\xbfmaterial'"}));
+  // a non-breaking space glues two words together
+  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density\xC2\xA0" "7850", "end"}),
+                          3, {"unknown keyword 'density\\xc2\\xa07850'"}));
+  // control characters, a NUL among them, do not cut or garble the message
+  const std::string nul(1, '\0');
+  EXPECT_TRUE(parse_fails("material A\n  units si\n  dens" + nul + "ty 1\nend\n", 3,
+                          {"unknown keyword 'dens\\x00ty'"}));
+  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 7\x01", "end"}), 3,
+                          {"density", "'7\\x01'"}));
+  // a very long word is cut
+  const std::string longword(5000, 'x');
+  std::string msg;
+  try {
+    parse_material_text(lines({"material A", "  " + longword, "end"}), SOURCE);
+  } catch (const MaterialError &e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("(5000 characters)"), std::string::npos) << msg;
+  EXPECT_LT(msg.size(), 200u) << msg;
+}
+
+TEST(MaterialFileErrors, RepeatedLineInBlock)
+{
+  // every line of a block may be given once: the second one is an error that names
+  // both lines, never silently the last one
+  const std::vector<std::string> repeats = {
+      "  units metal",
+      "  density 1000.0",
+      "  eos linear c0 1480",
+      "  strength elastic shear 1e9",
+      "  failure pmin pmin -1e9",
+  };
+  const std::vector<std::string> keys = {"units", "density", "eos", "strength", "failure"};
+  for (std::size_t k = 0; k < repeats.size(); k++) {
+    std::vector<std::string> l = ARMCO;    // units on line 2, density 3, eos 4, strength 5
+    l.insert(l.end() - 1, "  failure pmin pmin -2e9");    // line 6
+    l.insert(l.end() - 1, repeats[k]);                    // line 7
+    std::string text;
+    for (const auto &s : l) text += s + "\n";
+    const int first = static_cast<int>(k) + 2;
+    EXPECT_TRUE(parse_fails(text, 7,
+                            {"material ArmcoIron", "'" + keys[k] + "' given twice",
+                             "(first on line " + std::to_string(first) + ")"}));
+  }
+}
+
+TEST(MaterialFile, YieldAboveShearModulusWarns)
+{
+  // the yield stress given in Pa and the shear modulus in GPa-like exponents: legal,
+  // but no real material; a warning that names the file, the line and both values
+  const auto mats = parse_material_text(
+      lines({"material Soft", "  units si", "  density 7850", "  eos linear c0 3630",
+             "  strength elastic-perfectly-plastic shear 80e6 yield 0.6e9", "end"}),
+      SOURCE);
+  ASSERT_EQ(mats.size(), 1u);
+  ASSERT_EQ(mats[0].warnings.size(), 1u);
+  const std::string &w = mats[0].warnings[0];
+  for (const std::string frag : {"test.sphexlo:5:", "material Soft", "elastic-perfectly-plastic",
+                                 "yield stress 6e+08", "above the shear modulus 8e+07"})
+    EXPECT_NE(w.find(frag), std::string::npos) << "'" << frag << "' not in " << w;
+  // Johnson-Cook: its initial flow stress A
+  const auto jc = parse_material_text(
+      lines({"material JC", "  units si", "  density 7850", "  eos linear c0 3630",
+             "  strength johnson-cook shear 1e8 A 175e6 B 380e6 n 0.32 C 0.06 m 0.55 "
+             "tmelt 1811 cv 449",
+             "end"}),
+      SOURCE);
+  ASSERT_EQ(jc[0].warnings.size(), 1u);
+  EXPECT_NE(jc[0].warnings[0].find("yield stress 1.75e+08"), std::string::npos)
+      << jc[0].warnings[0];
+  // at or below the shear modulus, elastic and hydrodynamic: no warning
+  std::string ok;
+  for (const auto &s : ARMCO) ok += s + "\n";
+  EXPECT_TRUE(parse_material_text(ok, SOURCE)[0].warnings.empty());
+  const auto equal = parse_material_text(
+      lines({"material Eq", "  units si", "  density 1", "  eos linear c0 1",
+             "  strength elastic-perfectly-plastic shear 1e9 yield 1e9", "end"}),
+      SOURCE);
+  EXPECT_TRUE(equal[0].warnings.empty());
+}
+
+TEST(MaterialFile, ShippedFilesHaveNoWarnings)
+{
+  for (const char *file : {"aluminium", "copper", "gas", "iron", "rubber", "water"}) {
+    const std::string path = std::string(SPHEXLO_SOURCE_DIR "/potentials/") + file + ".sphexlo";
+    for (const auto &m : read_material_file(path))
+      EXPECT_TRUE(m.warnings.empty()) << path << ": " << m.warnings.front();
+  }
+}
+
+TEST(MaterialFile, ManyMaterialsParseFast)
+{
+  // the duplicate-name check was quadratic: 48,310 materials took 12 s (against 0.5 s
+  // for the rest of the parse). A loose bound that a linear check meets many times over
+  const int n = 50000;
+  std::string text;
+  text.reserve(static_cast<std::size_t>(n) * 110);
+  for (int i = 0; i < n; i++)
+    text += "material M" + std::to_string(i) +
+        "\n  units si\n  density 7850\n  eos linear c0 3630\n"
+        "  strength elastic shear 80e9\nend\n";
+  const auto start = std::chrono::steady_clock::now();
+  const auto mats = parse_material_text(text, SOURCE);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(mats.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(mats.back().name, "M49999");
+  EXPECT_LT(seconds, 5.0);
+  // a duplicate at the very end is still found, with the line of the first definition
+  text += lines({"material M7", "  units si", "  density 1", "  eos linear c0 1", "end"});
+  EXPECT_TRUE(parse_fails(text, 6 * n + 5, {"material M7 defined twice", "at line 48)"}));
+}
+
+TEST(MaterialFileErrors, ParametersWhoseProductsOverflow)
+{
+  // found by the fuzz test: each number is finite, but the model is not. Refused at the
+  // model's line instead of giving infinite or NaN pressures in the first step
+  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1000",
+                                 "  eos linear c0 1e200", "end"}),
+                          4, {"material A: eos linear: reference sound speed 1e+200",
+                              "is out of range"}));
+  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1000",
+                                 "  eos tait c0 1480 gamma 1e30", "end"}),
+                          4, {"eos tait: a parameter is out of range", "(1.1 rho0)", "inf"}));
+  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1000",
+                                 "  eos ideal-gas gamma 1.4 c0 1e154", "end"}),
+                          4, {"eos ideal-gas: a parameter is out of range"}));
+  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1e308",
+                                 "  eos linear c0 1", "end"}),
+                          4, {"eos linear: density 1e+308 is out of range"}));
+  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1e-300",
+                                 "  eos linear c0 1", "  strength elastic shear 1e10", "end"}),
+                          5, {"strength elastic: shear modulus 1e+10 is out of range for density "
+                              "1e-300"}));
+}
+
 TEST(MaterialFileErrors, MissingEnd)
 {
   // at end of file: reported at the unterminated block's 'material' line
@@ -214,7 +399,7 @@ TEST(MaterialFileErrors, DuplicateMaterial)
   std::string text;
   for (const auto &s : l) text += s + "\n";
   // reported at the 'end' of the second definition
-  EXPECT_TRUE(parse_fails(text, 12, {"ArmcoIron", "defined twice"}));
+  EXPECT_TRUE(parse_fails(text, 12, {"ArmcoIron", "defined twice", "ends at line 6)"}));
 }
 
 TEST(MaterialFileErrors, UnknownEosStyle)
@@ -324,6 +509,31 @@ TEST(ParamList, NumbersAndKeys)
   EXPECT_THROW(parse_number("1.0.0", "x"), MaterialError);
   EXPECT_THROW(parse_number("inf", "x"), MaterialError);
   EXPECT_THROW(parse_number("1e400", "x"), MaterialError);
+  // decimal notation only: no hexadecimal floats, no words strtod would accept
+  EXPECT_DOUBLE_EQ(parse_number("+5", "x"), 5.0);
+  EXPECT_DOUBLE_EQ(parse_number(".5", "x"), 0.5);
+  EXPECT_DOUBLE_EQ(parse_number("5.", "x"), 5.0);
+  EXPECT_DOUBLE_EQ(parse_number("1E3", "x"), 1000.0);
+  EXPECT_DOUBLE_EQ(parse_number("-0", "x"), 0.0);
+  for (const char *bad : {"0x10", "0x1p3", "nan", "-inf", "infinity", "1e", "1e+", ".", "-",
+                          "+-1", "1 ", "e5", "1,5", "1e-400"})
+    EXPECT_THROW(parse_number(bad, "x"), MaterialError) << bad;
+  // underflow and overflow are out of range, not "not a number"
+  try {
+    parse_number("1e-400", "density");
+    FAIL();
+  } catch (const MaterialError &e) {
+    EXPECT_NE(std::string(e.what()).find("density: number out of range, got '1e-400'"),
+              std::string::npos)
+        << e.what();
+  }
+  // values in messages keep their magnitude (std::to_string wrote 0.000000)
+  try {
+    require_positive(-1.0e-300, "density");
+    FAIL();
+  } catch (const MaterialError &e) {
+    EXPECT_NE(std::string(e.what()).find("got -1e-300"), std::string::npos) << e.what();
+  }
 
   ParamList p("eos test", {"a", "1", "b", "2"});
   EXPECT_EQ(p.owner(), "eos test");
