@@ -24,6 +24,7 @@
 
 #include "sph_exlo_eos.h"
 #include "sph_exlo_failure.h"
+#include "sph_exlo_params.h"    // MaterialError, thrown by the readers below
 #include "sph_exlo_strength.h"
 
 #include <memory>
