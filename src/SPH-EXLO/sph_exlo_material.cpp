@@ -6,6 +6,7 @@
 
 #include "sph_exlo_params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,15 +26,28 @@ namespace {
   const std::string BYTE_ORDER_MARK = "\xEF\xBB\xBF";
 
   // the keywords of a block line that may be given once
-  const char *const BLOCK_KEYWORDS[] = {"units", "density", "eos", "strength", "failure"};
+  constexpr int NUM_BLOCK_KEYWORDS = 5;
+  const char *const BLOCK_KEYWORDS[NUM_BLOCK_KEYWORDS] = {"units", "density", "eos", "strength",
+                                                          "failure"};
 
-  std::vector<std::string> split_words(const std::string &line)
+  // the white space of operator>> in the classic locale
+  bool is_blank(char c)
   {
-    std::vector<std::string> words;
-    std::istringstream in(line.substr(0, line.find('#')));
-    std::string word;
-    while (in >> word) words.push_back(word);
-    return words;
+    return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+  }
+
+  // the words of a line before its '#' comment, into 'words' (reused from line to line)
+  void split_words(const std::string &line, std::vector<std::string> &words)
+  {
+    words.clear();
+    const std::size_t n = std::min(line.find('#'), line.size());
+    std::size_t i = 0;
+    while (i < n) {
+      while (i < n && is_blank(line[i])) i++;
+      const std::size_t start = i;
+      while (i < n && !is_blank(line[i])) i++;
+      if (i > start) words.emplace_back(line, start, i - start);
+    }
   }
 
   // a material block under construction, with the raw model lines kept until 'end'
@@ -43,7 +57,7 @@ namespace {
     bool has_density = false;
     std::vector<std::string> eos_words, strength_words, failure_words;
     int eos_line = 0, strength_line = 0, failure_line = 0;
-    std::unordered_map<std::string, int> seen;    // block keyword -> line it was given on
+    int seen[NUM_BLOCK_KEYWORDS] = {};    // line of each block keyword, 0 = not yet given
   };
 
   std::string where(const std::string &source, int line)
@@ -52,10 +66,10 @@ namespace {
   }
 
   // build one model from its line's words (style, key, value, ...); errors are
-  // reported at that line
-  template <class Model, class Make>
+  // reported at that line, after the "FILE:LINE: material NAME: " of prefix()
+  template <class Model, class Prefix, class Make>
   std::unique_ptr<Model> build(const std::vector<std::string> &words, const char *family,
-                               const std::string &prefix, Make make)
+                               Prefix prefix, Make make)
   {
     const std::string style = words.empty() ? "none" : words[0];
     try {
@@ -64,7 +78,7 @@ namespace {
       ParamList params(std::string(family) + " " + printable(style), args);
       return make(style, params);
     } catch (MaterialError &e) {
-      throw MaterialError(prefix + e.what());
+      throw MaterialError(prefix() + e.what());
     }
   }
 
@@ -72,39 +86,39 @@ namespace {
   // bound and has an infinite c0^2, Tait's gamma = 1e30 gives an infinite pressure at
   // 1.1 rho0. Evaluate the models where a run starts (rho0 / 2 to 2 rho0, specific energy
   // 0 and c0^2) and refuse the material if anything is not finite, at the model's line.
-  void check_reference_state(const Material &m, const std::string &eos_prefix,
-                             const std::string &strength_prefix)
+  template <class Prefix>
+  void check_reference_state(const Material &m, Prefix eos_prefix, Prefix strength_prefix)
   {
     const EquationOfState &eos = *m.eos;
-    const std::string me = eos_prefix + "eos " + eos.style() + ": ";
+    const auto me = [&]() { return eos_prefix() + "eos " + eos.style() + ": "; };
     const double c0 = eos.reference_sound_speed();
     if (!(c0 > 0.0 && std::isfinite(c0 * c0)))
-      throw MaterialError(me + "reference sound speed " + format_number(c0) +
+      throw MaterialError(me() + "reference sound speed " + format_number(c0) +
                           " is out of range (its square is not a finite positive number)");
     if (!std::isfinite(2.0 * m.rho0))
-      throw MaterialError(me + "density " + format_number(m.rho0) + " is out of range");
+      throw MaterialError(me() + "density " + format_number(m.rho0) + " is out of range");
     for (double eta : {0.5, 0.9, 1.0, 1.1, 2.0})
       for (double e : {0.0, c0 * c0}) {
         const double rho = eta * m.rho0;
         const double p = eos.pressure(rho, e);
         const double c2 = eos.sound_speed_sq(rho, e);
         if (!std::isfinite(p) || !(c2 > 0.0 && std::isfinite(c2)))
-          throw MaterialError(me + "a parameter is out of range: at density " +
+          throw MaterialError(me() + "a parameter is out of range: at density " +
                               format_number(rho) + " (" + format_number(eta) +
                               " rho0) and specific energy " + format_number(e) +
                               " the pressure is " + format_number(p) +
                               " and the squared sound speed " + format_number(c2));
       }
     const StrengthModel &strength = *m.strength;
-    const std::string sme = strength_prefix + "strength " + strength.style() + ": ";
+    const auto sme = [&]() { return strength_prefix() + "strength " + strength.style() + ": "; };
     const double cl = m.reference_longitudinal_speed();
     if (!std::isfinite(cl))
-      throw MaterialError(sme + "shear modulus " + format_number(strength.shear_modulus()) +
+      throw MaterialError(sme() + "shear modulus " + format_number(strength.shear_modulus()) +
                           " is out of range for density " + format_number(m.rho0) +
                           " (the longitudinal sound speed is not finite)");
     const double yield = strength.flow_stress(PlasticState());
     if (!(yield >= 0.0))
-      throw MaterialError(sme + "the initial flow stress " + format_number(yield) +
+      throw MaterialError(sme() + "the initial flow stress " + format_number(yield) +
                           " is not a non-negative number");
   }
 
@@ -112,23 +126,25 @@ namespace {
                        std::unordered_map<std::string, int> &defined,
                        std::vector<Material> &out)
   {
-    const std::string name = "material " + printable(p.mat.name) + ": ";
-    const std::string prefix = where(source, p.first_line) + name;
-    if (p.mat.units.empty()) throw MaterialError(prefix + "missing 'units' line");
-    if (!p.has_density) throw MaterialError(prefix + "missing 'density' line");
-    if (p.eos_words.empty()) throw MaterialError(prefix + "missing 'eos' line");
+    // "FILE:LINE: material NAME: ", built only for a message
+    const auto at = [&](int line) {
+      return [&source, &p, line]() {
+        return where(source, line) + "material " + printable(p.mat.name) + ": ";
+      };
+    };
+    if (p.mat.units.empty()) throw MaterialError(at(p.first_line)() + "missing 'units' line");
+    if (!p.has_density) throw MaterialError(at(p.first_line)() + "missing 'density' line");
+    if (p.eos_words.empty()) throw MaterialError(at(p.first_line)() + "missing 'eos' line");
     const double rho0 = p.mat.rho0;
-    p.mat.eos = build<EquationOfState>(
-        p.eos_words, "eos", where(source, p.eos_line) + name,
-        [rho0](const std::string &style, ParamList &params) {
-          return make_eos(style, rho0, params);
-        });
-    p.mat.strength = build<StrengthModel>(p.strength_words, "strength",
-                                          where(source, p.strength_line) + name, make_strength);
-    p.mat.failure = build<FailureModel>(p.failure_words, "failure",
-                                        where(source, p.failure_line) + name, make_failure);
-    check_reference_state(p.mat, where(source, p.eos_line) + name,
-                          where(source, p.strength_line) + name);
+    p.mat.eos = build<EquationOfState>(p.eos_words, "eos", at(p.eos_line),
+                                       [rho0](const std::string &style, ParamList &params) {
+                                         return make_eos(style, rho0, params);
+                                       });
+    p.mat.strength =
+        build<StrengthModel>(p.strength_words, "strength", at(p.strength_line), make_strength);
+    p.mat.failure =
+        build<FailureModel>(p.failure_words, "failure", at(p.failure_line), make_failure);
+    check_reference_state(p.mat, at(p.eos_line), at(p.strength_line));
 
     // a yield stress of the order of the shear modulus is no metal, ceramic or polymer
     // (Y/G is 1e-3 to 1e-2 for metals; the theoretical shear strength is about G/10): a
@@ -136,7 +152,7 @@ namespace {
     const StrengthModel &strength = *p.mat.strength;
     const double yield = strength.flow_stress(PlasticState());
     if (strength.has_deviator() && std::isfinite(yield) && yield > strength.shear_modulus())
-      p.mat.warnings.push_back(where(source, p.strength_line) + name + "strength " +
+      p.mat.warnings.push_back(at(p.strength_line)() + "strength " +
                                strength.style() + ": yield stress " + format_number(yield) +
                                " is above the shear modulus " +
                                format_number(strength.shear_modulus()) +
@@ -162,17 +178,19 @@ std::vector<Material> parse_material_text(const std::string &text, const std::st
   bool inside = false;
   PendingMaterial pending;
 
+  std::vector<std::string> words;
   while (std::getline(in, line)) {
     lineno++;
-    const auto words = split_words(line);
+    split_words(line, words);
     if (words.empty()) continue;
     const std::string &key = words[0];
-    const std::string here = where(source, lineno);
 
     if (!inside) {
       if (key != "material")
-        throw MaterialError(here + "expected 'material NAME', got '" + printable(key) + "'");
-      if (words.size() != 2) throw MaterialError(here + "expected 'material NAME'");
+        throw MaterialError(where(source, lineno) + "expected 'material NAME', got '" +
+                            printable(key) + "'");
+      if (words.size() != 2)
+        throw MaterialError(where(source, lineno) + "expected 'material NAME'");
       pending = PendingMaterial();
       pending.mat.name = words[1];
       pending.first_line = lineno;
@@ -180,43 +198,46 @@ std::vector<Material> parse_material_text(const std::string &text, const std::st
       continue;
     }
 
-    const std::string inmat = here + "material " + printable(pending.mat.name) + ": ";
-    for (const char *keyword : BLOCK_KEYWORDS)
-      if (key == keyword) {
-        const auto first = pending.seen.emplace(key, lineno);
-        if (!first.second)
-          throw MaterialError(inmat + "'" + key + "' given twice (first on line " +
-                              std::to_string(first.first->second) + ")");
+    // "FILE:LINE: material NAME: ", built only for a message
+    const auto inmat = [&]() {
+      return where(source, lineno) + "material " + printable(pending.mat.name) + ": ";
+    };
+    for (int k = 0; k < NUM_BLOCK_KEYWORDS; k++)
+      if (key == BLOCK_KEYWORDS[k]) {
+        if (pending.seen[k] > 0)
+          throw MaterialError(inmat() + "'" + key + "' given twice (first on line " +
+                              std::to_string(pending.seen[k]) + ")");
+        pending.seen[k] = lineno;
       }
     if (key == "end") {
-      if (words.size() != 1) throw MaterialError(inmat + "unexpected text after 'end'");
+      if (words.size() != 1) throw MaterialError(inmat() + "unexpected text after 'end'");
       finish_material(pending, source, lineno, defined, materials);
       inside = false;
     } else if (key == "units") {
-      if (words.size() != 2) throw MaterialError(inmat + "expected 'units STYLE'");
+      if (words.size() != 2) throw MaterialError(inmat() + "expected 'units STYLE'");
       pending.mat.units = words[1];
     } else if (key == "density") {
-      if (words.size() != 2) throw MaterialError(inmat + "expected 'density VALUE'");
-      pending.mat.rho0 = parse_number(words[1], inmat + "density");
-      require_positive(pending.mat.rho0, inmat + "density");
+      if (words.size() != 2) throw MaterialError(inmat() + "expected 'density VALUE'");
+      pending.mat.rho0 = parse_number(words[1], inmat() + "density");
+      require_positive(pending.mat.rho0, inmat() + "density");
       pending.has_density = true;
     } else if (key == "eos") {
-      if (words.size() < 2) throw MaterialError(inmat + "expected 'eos STYLE key value ...'");
+      if (words.size() < 2) throw MaterialError(inmat() + "expected 'eos STYLE key value ...'");
       pending.eos_words.assign(words.begin() + 1, words.end());
       pending.eos_line = lineno;
     } else if (key == "strength") {
       if (words.size() < 2)
-        throw MaterialError(inmat + "expected 'strength STYLE key value ...'");
+        throw MaterialError(inmat() + "expected 'strength STYLE key value ...'");
       pending.strength_words.assign(words.begin() + 1, words.end());
       pending.strength_line = lineno;
     } else if (key == "failure") {
-      if (words.size() < 2) throw MaterialError(inmat + "expected 'failure STYLE key value ...'");
+      if (words.size() < 2) throw MaterialError(inmat() + "expected 'failure STYLE key value ...'");
       pending.failure_words.assign(words.begin() + 1, words.end());
       pending.failure_line = lineno;
     } else if (key == "material") {
-      throw MaterialError(inmat + "missing 'end' before the next 'material'");
+      throw MaterialError(inmat() + "missing 'end' before the next 'material'");
     } else {
-      throw MaterialError(inmat + "unknown keyword '" + printable(key) + "'");
+      throw MaterialError(inmat() + "unknown keyword '" + printable(key) + "'");
     }
   }
   if (inside)

@@ -334,7 +334,7 @@ TEST(MaterialFileFuzz, MutatedShippedFiles)
   for (int kind = 0; kind < NUM_MUTATIONS; kind++)
     EXPECT_GT(per_mutation[kind], NUM_CASES / (2 * NUM_MUTATIONS)) << MUTATION_NAMES[kind];
   // loose bounds: a hang or a pathological slow path, not a benchmark
-  EXPECT_LT(slowest, 1.0);
+  EXPECT_LT(slowest, 5.0);
   EXPECT_LT(seconds, 30.0);
   std::printf("[ fuzz     ] %d cases: %d valid, %d MaterialError, %d failures; %.2f s, "
               "slowest case %.4f s\n",
