@@ -23,7 +23,8 @@ double Material::reference_longitudinal_speed() const
 
 namespace {
   // the UTF-8 encoding of U+FEFF, which some editors write at the start of a text file
-  const std::string BYTE_ORDER_MARK = "\xEF\xBB\xBF";
+  constexpr char BYTE_ORDER_MARK[] = "\xEF\xBB\xBF";
+  constexpr std::size_t BYTE_ORDER_MARK_SIZE = sizeof(BYTE_ORDER_MARK) - 1;
 
   // the keywords of a block line that may be given once
   constexpr int NUM_BLOCK_KEYWORDS = 5;
@@ -152,8 +153,8 @@ namespace {
     const StrengthModel &strength = *p.mat.strength;
     const double yield = strength.flow_stress(PlasticState());
     if (strength.has_deviator() && std::isfinite(yield) && yield > strength.shear_modulus())
-      p.mat.warnings.push_back(at(p.strength_line)() + "strength " +
-                               strength.style() + ": yield stress " + format_number(yield) +
+      p.mat.warnings.push_back(at(p.strength_line)() + "strength " + strength.style() +
+                               ": yield stress " + format_number(yield) +
                                " is above the shear modulus " +
                                format_number(strength.shear_modulus()) +
                                " (check the exponents and the units)");
@@ -171,8 +172,8 @@ std::vector<Material> parse_material_text(const std::string &text, const std::st
 {
   std::vector<Material> materials;
   std::unordered_map<std::string, int> defined;    // material name -> line of its 'end'
-  const bool bom = text.compare(0, BYTE_ORDER_MARK.size(), BYTE_ORDER_MARK) == 0;
-  std::istringstream in(bom ? text.substr(BYTE_ORDER_MARK.size()) : text);
+  const bool bom = text.compare(0, BYTE_ORDER_MARK_SIZE, BYTE_ORDER_MARK) == 0;
+  std::istringstream in(bom ? text.substr(BYTE_ORDER_MARK_SIZE) : text);
   std::string line;
   int lineno = 0;
   bool inside = false;
