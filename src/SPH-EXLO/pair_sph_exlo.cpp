@@ -266,6 +266,10 @@ void PairSPHExlo::read_materials(const std::string &file, const std::vector<std:
   materials.materials.clear();
   for (int idx : used_index) materials.materials.push_back(std::move(all[idx]));
   material_file = file;
+  // suspicious but legal values (e.g. a yield stress above the shear modulus)
+  for (const auto &mat : materials.materials)
+    for (const auto &warning : mat.warnings)
+      if (comm->me == 0) error->warning(FLERR, "pair_coeff sph/exlo: {}", warning);
 }
 
 void PairSPHExlo::init_style()
