@@ -47,7 +47,9 @@
 using namespace LAMMPS_NS;
 using namespace SPHExlo_NS;
 
-static constexpr int COMM_REVERSE_SIZE = 25;    // drho, de, L(9), mu_max, xsph(3), count, M(9)
+// reverse communication: drho, de, L(9), mu_max, xsph(3), count, then M(9) with the
+// gradient correction and the per-atom sum of a derived style (the hoop factor of rz)
+static constexpr int COMM_REVERSE_BASE = 16;
 
 /* ---------------------------------------------------------------------- */
 
@@ -67,7 +69,7 @@ PairSPHExlo::PairSPHExlo(LAMMPS *lmp) :
   one_coeff = 1;
   manybody_flag = 1;
   comm_forward = 1;    // the summed density
-  comm_reverse = COMM_REVERSE_SIZE;
+  comm_reverse = COMM_REVERSE_BASE + 9 + 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -418,8 +420,7 @@ void PairSPHExlo::compute(int eflag, int vflag)
     rates.contact_energy = contact->energy();
   }
 
-  if (force->newton_pair)
-    comm->reverse_comm(this, correction ? COMM_REVERSE_SIZE : COMM_REVERSE_SIZE - 9);
+  if (force->newton_pair) comm->reverse_comm(this, reverse_size());
   finish_rates();
 
   if (vflag_fdotr) virial_fdotr_compute();
@@ -578,11 +579,7 @@ template <bool SPLIT> PairSide PairSPHExlo::side(int i) const
 template <KernelType K, int TERMS, class Viscosity>
 void PairSPHExlo::real_pairs(const Viscosity &visc)
 {
-  constexpr bool STRENGTH = (TERMS & TERM_STRENGTH) != 0;
-  constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
-  constexpr bool CORRECT = (TERMS & TERM_CORRECTION) != 0;
-  constexpr bool AVERAGE = (TERMS & TERM_AVERAGE) != 0;
-  constexpr bool ART = (TERMS & TERM_ART_STRESS) != 0;
+  using T = TermSet<TERMS>;
   double **x = atom->x;
   double **f = atom->f;
   const int *type = atom->type;
@@ -597,9 +594,9 @@ void PairSPHExlo::real_pairs(const Viscosity &visc)
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const PairSide a = side<AVERAGE>(i);
+    const PairSide a = side<T::AVERAGE>(i);
     const double mi = rmass ? rmass[i] : mass[type[i]];
-    const double lwi = AVERAGE ? mi / density[i] : mi;    // weight of i in L_j
+    const double lwi = T::AVERAGE ? mi / density[i] : mi;    // weight of i in L_j
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0, mui = mu_max[i];
     double counti = 0.0;
     double Li[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -615,8 +612,8 @@ void PairSPHExlo::real_pairs(const Viscosity &visc)
       if (rsq >= cutoff_sq) continue;
 
       PairRates r;
-      const double art = ART ? inv_w_spacing[type[i] * ntp1 + type[j]] : 0.0;
-      pair_interaction<Cartesian, TERMS, Viscosity, K>(kern, visc, a, side<AVERAGE>(j), del, rsq,
+      const double art = T::ART ? inv_w_spacing[type[i] * ntp1 + type[j]] : 0.0;
+      pair_interaction<Cartesian, TERMS, Viscosity, K>(kern, visc, a, side<T::AVERAGE>(j), del, rsq,
                                                        1.0, art, art_power, r);
       counti += 1.0;
       support_count[j] += 1.0;
@@ -633,9 +630,9 @@ void PairSPHExlo::real_pairs(const Viscosity &visc)
       dei += mj * r.ework;
       // (v_j - v_i) x grad_i W weighted by the neighbour's mass, and (x_j - x_i) x grad_i W,
       // the moment matrix of the gradient correction
-      if (STRENGTH) subtract_outer<3>(Li, AVERAGE ? mj / density[j] : mj, r.dv, r.g);
-      if (CORRECT) subtract_outer<3>(Mi, mj, del, r.g);
-      if (XSPH)
+      if (T::STRENGTH) subtract_outer<3>(Li, T::AVERAGE ? mj / density[j] : mj, r.dv, r.g);
+      if (T::CORRECTION) subtract_outer<3>(Mi, mj, del, r.g);
+      if (T::XSPH)
         for (int k = 0; k < 3; k++) xsi[k] -= mj * r.wx * r.dv[k];
 
       if (newton_pair || j < nlocal) {
@@ -645,9 +642,9 @@ void PairSPHExlo::real_pairs(const Viscosity &visc)
         f[j][2] -= fz;
         drho[j] += mi * r.vdotg;
         denergy[j] += mi * r.ework;
-        if (STRENGTH) subtract_outer<3>(vgrad[j], lwi, r.dv, r.g);
-        if (CORRECT) subtract_outer<3>(kmat[j], mi, del, r.g);
-        if (XSPH)
+        if (T::STRENGTH) subtract_outer<3>(vgrad[j], lwi, r.dv, r.g);
+        if (T::CORRECTION) subtract_outer<3>(kmat[j], mi, del, r.g);
+        if (T::XSPH)
           for (int k = 0; k < 3; k++) xsph[j][k] += mi * r.wx * r.dv[k];
       }
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, del[0], del[1], del[2]);
@@ -658,11 +655,11 @@ void PairSPHExlo::real_pairs(const Viscosity &visc)
     drho[i] += drhoi;
     denergy[i] += dei;
     support_count[i] += counti;
-    if (STRENGTH)
+    if (T::STRENGTH)
       for (int k = 0; k < 9; k++) vgrad[i][k] += Li[k];
-    if (XSPH)
+    if (T::XSPH)
       for (int k = 0; k < 3; k++) xsph[i][k] += xsi[k];
-    if (CORRECT)
+    if (T::CORRECTION)
       for (int k = 0; k < 9; k++) kmat[i][k] += Mi[k];
     mu_max[i] = mui;
   }
@@ -684,10 +681,7 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
   // the mirror's deviator is reflected per pair: the symmetric bracket is formed per
   // pair too, from the deviator and pressure of each side
   constexpr int TERMS = (TERMS_REAL & TERM_AVERAGE) ? TERMS_REAL : (TERMS_REAL | TERM_PAIRWISE);
-  constexpr bool STRENGTH = (TERMS & TERM_STRENGTH) != 0;
-  constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
-  constexpr bool CORRECT = (TERMS & TERM_CORRECTION) != 0;
-  constexpr bool AVERAGE = (TERMS & TERM_AVERAGE) != 0;
+  using T = TermSet<TERMS>;
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -730,11 +724,11 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
       }
       drho[i] += mj * r.vdotg;
       denergy[i] += mj * r.ework;
-      if (STRENGTH) subtract_outer<3>(vgrad[i], AVERAGE ? mj / density[j] : mj, r.dv, r.g);
+      if (T::STRENGTH) subtract_outer<3>(vgrad[i], T::AVERAGE ? mj / density[j] : mj, r.dv, r.g);
       if (r.compression > mu_max[i]) mu_max[i] = r.compression;
       support_count[i] += 1.0;
-      if (CORRECT) subtract_outer<3>(kmat[i], mj, del, r.g);
-      if (XSPH)
+      if (T::CORRECTION) subtract_outer<3>(kmat[i], mj, del, r.g);
+      if (T::XSPH)
         for (int d = 0; d < 3; d++) xsph[i][d] -= mj * r.wx * r.dv[d];
     };
 
@@ -884,6 +878,7 @@ int PairSPHExlo::pack_reverse_comm(int n, int first, double *buf)
     buf[m++] = support_count[i];
     if (correction)
       for (int k = 0; k < 9; k++) buf[m++] = kmat[i][k];
+    if (style_sum) buf[m++] = style_sum[i];
   }
   return m;
 }
@@ -906,7 +901,13 @@ void PairSPHExlo::unpack_reverse_comm(int n, int *list, double *buf)
     support_count[j] += buf[m++];
     if (correction)
       for (int k = 0; k < 9; k++) kmat[j][k] += buf[m++];
+    if (style_sum) style_sum[j] += buf[m++];
   }
+}
+
+int PairSPHExlo::reverse_size() const
+{
+  return COMM_REVERSE_BASE + (correction ? 9 : 0) + (style_sum ? 1 : 0);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -91,6 +91,7 @@ class PairSPHExlo : public Pair {
   enum { ISOLATED_ERROR, ISOLATED_FREE };
   int isolated_policy;       // what a particle without any neighbour in its support does
   double *support_count;     // interactions within the kernel support per atom
+  double *style_sum = nullptr;    // a per-atom sum of a derived style, summed over ranks
 
   std::unique_ptr<SPHExloContact> contact;    // nullptr without the contact keyword
   const int *same_body;      // with contact: per local atom, neighbours of its own body
@@ -99,6 +100,7 @@ class PairSPHExlo : public Pair {
   std::vector<SPHExlo_NS::MirrorPlane> walls;    // refreshed before every evaluation
 
   int term_flags() const;
+  int reverse_size() const;
   double mass_of(int i) const;
 
   void begin_evaluation();

@@ -68,16 +68,12 @@ using namespace LAMMPS_NS;
 using namespace SPHExlo_NS;
 
 static constexpr double TWO_PI = 6.28318530717958647692;
-// denergy, L(9), mu_max, xsph(3), kappa, support count (the density rate follows
-// from L in finish_rates_rz and needs no sum over ranks)
-static constexpr int COMM_REVERSE_RZ = 16;
 
 /* ---------------------------------------------------------------------- */
 
 PairSPHExloRZ::PairSPHExloRZ(LAMMPS *lmp) :
     PairSPHExlo(lmp), hoop_form(HOOP_EXACT), axis_dt(1), nmax_rz(0), kappa(nullptr), eta(nullptr)
 {
-  comm_reverse = COMM_REVERSE_RZ;
 }
 
 PairSPHExloRZ::~PairSPHExloRZ()
@@ -174,6 +170,7 @@ void PairSPHExloRZ::grow_rz_arrays()
   memory->destroy(eta);
   memory->create(kappa, nmax_rz, "sph/exlo/rz:kappa");
   memory->create(eta, nmax_rz, "sph/exlo/rz:eta");
+  style_sum = kappa;    // summed over ranks with the sums of the base class
 }
 
 /* ---------------------------------------------------------------------- */
@@ -223,7 +220,7 @@ void PairSPHExloRZ::compute(int eflag, int vflag)
         },
         viscosity);
   });
-  if (force->newton_pair) comm->reverse_comm(this);
+  if (force->newton_pair) comm->reverse_comm(this, reverse_size());
   finish_rates_rz();
 
   if (vflag_fdotr) virial_fdotr_compute();
@@ -267,7 +264,7 @@ PairSide PairSPHExloRZ::side_rz(int j) const
 template <KernelType K, int TERMS, class Viscosity>
 void PairSPHExloRZ::real_pairs_rz(const Viscosity &visc)
 {
-  constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
+  constexpr bool XSPH = TermSet<TERMS>::XSPH;
   double **x = atom->x;
   double **f = atom->f;
   const double *rmass = atom->rmass;
@@ -336,7 +333,7 @@ template <KernelType K, int TERMS, class Viscosity>
 void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, const Viscosity &visc,
                               double buf[3][6])
 {
-  constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
+  constexpr bool XSPH = TermSet<TERMS>::XSPH;
   double **x = atom->x;
   double **v = atom->v;
   double *xm = buf[0], *vm = buf[1], *Bm = buf[2];
@@ -486,38 +483,6 @@ void PairSPHExloRZ::finish_rates_rz()
       csound[i] = std::sqrt(cl2 - shear_term);
     }
     viscous_signal[i] = viscous_signal_of(csound[i], mu_max[i]);
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-int PairSPHExloRZ::pack_reverse_comm(int n, int first, double *buf)
-{
-  int m = 0;
-  const int last = first + n;
-  for (int i = first; i < last; i++) {
-    buf[m++] = denergy[i];
-    for (int k = 0; k < 9; k++) buf[m++] = vgrad[i][k];
-    buf[m++] = mu_max[i];
-    for (int k = 0; k < 3; k++) buf[m++] = xsph[i][k];
-    buf[m++] = kappa[i];
-    buf[m++] = support_count[i];
-  }
-  return m;
-}
-
-void PairSPHExloRZ::unpack_reverse_comm(int n, int *list, double *buf)
-{
-  int m = 0;
-  for (int i = 0; i < n; i++) {
-    const int j = list[i];
-    denergy[j] += buf[m++];
-    for (int k = 0; k < 9; k++) vgrad[j][k] += buf[m++];
-    const double mu = buf[m++];
-    if (mu > mu_max[j]) mu_max[j] = mu;
-    for (int k = 0; k < 3; k++) xsph[j][k] += buf[m++];
-    kappa[j] += buf[m++];
-    support_count[j] += buf[m++];
   }
 }
 

@@ -26,12 +26,9 @@ class PairSPHExloRZ : public PairSPHExlo {
  public:
   PairSPHExloRZ(class LAMMPS *);
   ~PairSPHExloRZ() override;
-
-  void compute(int, int) override;
   void settings(int, char **) override;
   void init_style() override;
-  int pack_reverse_comm(int, int, double *) override;
-  void unpack_reverse_comm(int, int *, double *) override;
+  void compute(int, int) override;
   double memory_usage() override;
 
  protected:

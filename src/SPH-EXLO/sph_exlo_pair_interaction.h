@@ -42,6 +42,16 @@ enum PairTerm {
                            // reflected deviator is itself formed per pair)
 };
 
+// the switches of a term set, for the loops specialised on it
+template <int TERMS> struct TermSet {
+  static constexpr bool ART = (TERMS & TERM_ART_STRESS) != 0;
+  static constexpr bool STRENGTH = (TERMS & TERM_STRENGTH) != 0;
+  static constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
+  static constexpr bool CORRECTION = (TERMS & TERM_CORRECTION) != 0;
+  static constexpr bool AVERAGE = (TERMS & TERM_AVERAGE) != 0;
+  static constexpr bool PAIRWISE = (TERMS & TERM_PAIRWISE) != 0;
+};
+
 struct Cartesian {
   static constexpr int DIM = 3;    // plane strain runs in 3 components with z = 0
   static constexpr bool AXISYMMETRIC = false;
@@ -92,10 +102,7 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
                              const PairSide &b, const double *del, double rsq, double sign,
                              double art_scale, int art_power, PairRates &r)
 {
-  constexpr bool ART = (TERMS & TERM_ART_STRESS) != 0;
-  constexpr bool XSPH = (TERMS & TERM_XSPH) != 0;
-  constexpr bool AVERAGE = (TERMS & TERM_AVERAGE) != 0;
-  constexpr bool PAIRWISE = (TERMS & TERM_PAIRWISE) != 0;
+  using T = TermSet<TERMS>;
   constexpr bool RZ = Geometry::AXISYMMETRIC;
 
   const double dist = std::sqrt(rsq);
@@ -127,7 +134,7 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
   } else {
     const double gz = r.g[2];
     double axx, ayy, azz, axy, axz, ayz;
-    if constexpr (AVERAGE) {
+    if constexpr (T::AVERAGE) {
       const double inv = 1.0 / (a.d * b.d);
       const double iso = (a.pr + b.pr) * inv + pi;
       axx = (a.A[XX] + b.A[XX]) * inv - iso;
@@ -137,7 +144,7 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
       axz = (a.A[XZ] + b.A[XZ]) * inv;
       ayz = (a.A[YZ] + b.A[YZ]) * inv;
       r.ework = 0.5 * iso * r.vdotg;
-    } else if constexpr (PAIRWISE) {
+    } else if constexpr (T::PAIRWISE) {
       const double inva = 1.0 / (a.d * a.d), invb = 1.0 / (b.d * b.d);
       const double iso = a.pr * inva + b.pr * invb + pi;
       axx = a.A[XX] * inva + b.A[XX] * invb - iso;
@@ -160,7 +167,7 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
     r.acc[1] = axy * gx + ayy * gy + ayz * gz;
     r.acc[2] = axz * gx + ayz * gy + azz * gz;
 
-    if constexpr (ART) {
+    if constexpr (T::ART) {
       // (R_a + R_b) (W/W(dp))^n; its work enters the energy equation like that of the
       // pressure, so total energy stays conserved
       const double f = kern.w_as<K>(dist) * art_scale;
@@ -180,7 +187,7 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
     }
   }
   // Monaghan's XSPH: sum_j m_j / dbar_ij (v_j - v_i) W_ij
-  if constexpr (XSPH) r.wx = kern.w_as<K>(dist) * 2.0 / (a.d + b.d);
+  if constexpr (T::XSPH) r.wx = kern.w_as<K>(dist) * 2.0 / (a.d + b.d);
 }
 
 }    // namespace SPHExlo_NS
