@@ -58,7 +58,8 @@ add_library(sphexloplugin MODULE
   src/SPH-EXLO/fix_sph_exlo.cpp
   src/SPH-EXLO/fix_wall_sph_exlo.cpp
   src/SPH-EXLO/compute_sph_exlo_atom.cpp
-  src/SPH-EXLO/sph_exlo_contact.cpp)
+  src/SPH-EXLO/sph_exlo_contact.cpp
+  src/SPH-EXLO/sph_exlo_guards.cpp)
 target_link_libraries(sphexloplugin PRIVATE sphexlo_core sphexlo::lammps)
 target_compile_definitions(sphexloplugin PRIVATE
   SPHEXLO_VERSION="${PROJECT_VERSION}" LAMMPS_${SPHEXLO_LAMMPS_SIZES})

@@ -29,6 +29,7 @@
 #include "update.h"
 
 #include "sph_exlo_args.h"
+#include "sph_exlo_guards.h"
 #include "sph_exlo_state.h"
 #include "sph_exlo_stress_update.h"
 #include "sph_exlo_timestep.h"
@@ -63,9 +64,15 @@ FixSPHExlo::FixSPHExlo(LAMMPS *lmp, int narg, char **arg) :
   extlist = new int[5]{1, 1, 1, 0, 1};
   comm_forward = FORWARD_SIZE;
 
+  guards = std::make_unique<SPHExloGuards>(lmp, "fix sph/exlo");
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
+    const int next = guards->settings(narg, arg, iarg);
+    if (next != iarg) {
+      iarg = next;
+      continue;
+    }
     if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix sph/exlo " + key, error);
     if (key == "cfl") {
       cfl = numeric_arg(error, "fix sph/exlo", key, arg[iarg + 1]);
@@ -148,6 +155,7 @@ void FixSPHExlo::init()
                    mat.name, t, mat.eos->uses_energy() ? "eos" : "strength",
                    mat.eos->uses_energy() ? mat.eos->style() : mat.strength->style());
     }
+  guards->init(*materials, h, cfl > 0.0);
   initialize_new_atoms();
 }
 
@@ -256,7 +264,7 @@ void FixSPHExlo::setup(int /*vflag*/)
   if (cfl > 0.0 && !dt_initialized) {
     tagint tag_limit;
     double c_limit, v_limit;
-    const double dt = stable_dt(tag_limit, c_limit, v_limit);
+    const double dt = stable_dt(cfl, tag_limit, c_limit, v_limit);
     if (dtmin == 0.0) dtmin = dtmin_fraction * dt;
     if (dt < dtmin)
       error->all(FLERR,
@@ -268,6 +276,13 @@ void FixSPHExlo::setup(int /*vflag*/)
     utils::logmesg(lmp, "fix sph/exlo: adaptive time step, cfl {} initial dt {:.6g} dtmin {:.6g}\n",
                    cfl, update->dt, dtmin);
   }
+  if (cfl == 0.0) {
+    tagint tag_limit;
+    double c_limit, v_limit;
+    const double stable = stable_dt(1.0, tag_limit, c_limit, v_limit);
+    guards->check_time_step(update->dt, stable, tag_limit);
+  }
+  guards->start_run(compute_vector(2));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -410,10 +425,15 @@ void FixSPHExlo::check_state(int i, const char *where)
 
 void FixSPHExlo::end_of_step()
 {
-  if (cfl == 0.0) return;
+  if (guards->energy_due()) guards->check_energy(compute_vector(2));
   tagint tag_limit;
   double c_limit, v_limit;
-  double dt = stable_dt(tag_limit, c_limit, v_limit);
+  if (cfl == 0.0) {
+    const double stable = stable_dt(1.0, tag_limit, c_limit, v_limit);
+    guards->check_time_step(update->dt, stable, tag_limit);
+    return;
+  }
+  double dt = stable_dt(cfl, tag_limit, c_limit, v_limit);
   if (dt < dtmin)
     error->all(FLERR,
                "fix sph/exlo: stable time step {:.6g} fell below dtmin {:.6g} at step {}; limited "
@@ -424,11 +444,11 @@ void FixSPHExlo::end_of_step()
 }
 
 /* ----------------------------------------------------------------------
-   the stable step cfl h / max_i signal_i (sph_exlo_timestep.h) from the rates of
+   the step courant h / max_i signal_i (sph_exlo_timestep.h) from the rates of
    the last force evaluation and the current density and velocity
 ------------------------------------------------------------------------- */
 
-double FixSPHExlo::stable_dt(tagint &tag_limit, double &c_limit, double &v_limit)
+double FixSPHExlo::stable_dt(double courant, tagint &tag_limit, double &c_limit, double &v_limit)
 {
   double **v = atom->v;
   const int *type = atom->type;
@@ -471,7 +491,7 @@ double FixSPHExlo::stable_dt(tagint &tag_limit, double &c_limit, double &v_limit
 
   if (!(global.value > 0.0))
     error->all(FLERR, "fix sph/exlo: no signal speed to set the time step from (no atoms?)");
-  return cfl * h / global.value;
+  return courant * h / global.value;
 }
 
 /* ----------------------------------------------------------------------

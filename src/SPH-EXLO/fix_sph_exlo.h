@@ -16,7 +16,11 @@ FixStyle(sph/exlo,FixSPHExlo);
 
 #include "sph_exlo_interface.h"
 
+#include <memory>
+
 namespace LAMMPS_NS {
+
+class SPHExloGuards;
 
 class FixSPHExlo : public Fix {
  public:
@@ -55,6 +59,7 @@ class FixSPHExlo : public Fix {
   const SPHExlo_NS::MaterialTable *materials;
   const SPHExlo_NS::ParticleRates *rates;
   double h;               // smoothing length of the pair style
+  std::unique_ptr<SPHExloGuards> guards;
 
   double cfl;             // Courant factor, 0 = fixed time step
   double dtmin, dtmax;    // floor and ceiling of the adaptive step, 0 = automatic / none
@@ -67,8 +72,9 @@ class FixSPHExlo : public Fix {
   void capture_rates(int only_missing);
   void check_state(int i, const char *where);
   void check_box(int i);
+  void check_moved_atoms();
   const SPHExlo_NS::Material &material(int type) const { return materials->of_type(type); }
-  double stable_dt(tagint &tag_limit, double &c_limit, double &v_limit);
+  double stable_dt(double courant, tagint &tag_limit, double &c_limit, double &v_limit);
   void apply_dt(double dt);
 };
 
