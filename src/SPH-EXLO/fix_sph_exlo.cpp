@@ -34,6 +34,7 @@
 #include "sph_exlo_stress_update.h"
 #include "sph_exlo_timestep.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -203,6 +204,7 @@ void FixSPHExlo::capture_rates(int only_missing)
     for (int k = 0; k < 3; k++) s[State::V_END + k] = atom->v[i][k];
     s[State::RHO_END] = s[State::RHO];
     s[State::ENERGY_END] = s[State::ENERGY];
+    domain->unmap(atom->x[i], atom->image[i], &s[State::X_END]);
   }
 }
 
@@ -235,6 +237,7 @@ void FixSPHExlo::setup(int /*vflag*/)
   // (and the adaptive step, which depends on the velocities)
   double **v = atom->v;
   const bool summation = rates->rho_sum != nullptr;
+  check_moved_atoms();
   // with density by summation the pair style has just summed rho at this state
   if (summation)
     for (int i = 0; i < atom->nlocal; i++) {
@@ -283,6 +286,38 @@ void FixSPHExlo::setup(int /*vflag*/)
     guards->check_time_step(update->dt, stable, tag_limit);
   }
   guards->start_run(compute_vector(2));
+}
+
+/* ----------------------------------------------------------------------
+   atoms moved between runs by a command (change_box ... remap, displace_atoms,
+   set) keep the density and stress of where they were: say so, and take their
+   rates from this setup's force evaluation
+------------------------------------------------------------------------- */
+
+void FixSPHExlo::check_moved_atoms()
+{
+  const double tolerance = 1.0e-9 * std::max({domain->xprd, domain->yprd, domain->zprd});
+  bigint moved = 0, total = 0;
+  tagint first = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *s = state[i];
+    if (s[State::HAS_RATES] == 0.0) continue;
+    double xu[3];
+    domain->unmap(atom->x[i], atom->image[i], xu);
+    bool shifted = false;
+    for (int k = 0; k < domain->dimension; k++)
+      if (std::fabs(xu[k] - s[State::X_END + k]) > tolerance) shifted = true;
+    if (!shifted) continue;
+    if (moved++ == 0) first = atom->tag[i];
+    s[State::HAS_RATES] = 0.0;
+  }
+  MPI_Allreduce(&moved, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (total > 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "fix sph/exlo: {} atoms moved since the last run without the SPH equations "
+                   "(change_box ... remap, displace_atoms, set; first on rank 0: atom {}); their "
+                   "density, energy and stress were not updated with that deformation",
+                   total, first);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -369,6 +404,7 @@ void FixSPHExlo::final_integrate()
     for (int k = 0; k < 3; k++) s[State::V_END + k] = v[i][k];
     s[State::RHO_END] = s[State::RHO];
     s[State::ENERGY_END] = s[State::ENERGY];
+    domain->unmap(atom->x[i], atom->image[i], &s[State::X_END]);
     check_state(i, "corrector");
   }
 }
@@ -589,6 +625,9 @@ void FixSPHExlo::unpack_restart(int nlocal, int nth)
   const int stored = static_cast<int>(extra[nlocal][m]) - 1;
   m++;
   for (int k = 0; k < State::NCOLUMNS; k++) state[nlocal][k] = k < stored ? extra[nlocal][m++] : 0.0;
+  // no end position in the file: nothing to compare with at setup
+  if (stored < State::NCOLUMNS)
+    for (int k = 0; k < 3; k++) state[nlocal][State::X_END + k] = std::nan("");
 }
 
 int FixSPHExlo::size_restart(int /*nlocal*/)

@@ -15,9 +15,11 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "pair.h"
 #include "update.h"
 
 #include "sph_exlo_args.h"
+#include "sph_exlo_interface.h"
 
 #include <cmath>
 #include <cstring>
@@ -90,12 +92,62 @@ void FixWallSPHExlo::init()
 {
   if (!force->pair_match("^sph/exlo", 0))
     error->all(FLERR, "fix wall/sph/exlo requires pair_style sph/exlo");
+  // the boundary may have changed since the fix was defined (change_box)
+  for (const auto &w : walls)
+    if (domain->periodicity[w.axis])
+      error->all(FLERR,
+                 "fix wall/sph/exlo: wall {} is normal to the periodic dimension {} (after "
+                 "change_box?): a wall needs a non-periodic boundary",
+                 FACES[2 * w.axis + (w.side > 0 ? 0 : 1)], "xyz"[w.axis]);
 }
 
 void FixWallSPHExlo::setup(int /*vflag*/)
 {
   // an atom behind a wall before the run is an input error
   check_crossing(false);
+  if (update->ntimestep == 0) check_placement();
+}
+
+/* ----------------------------------------------------------------------
+   at the start of a simulation the outer layer of particles should be half a
+   particle spacing dp from a wall, so that its mirror layer continues the
+   lattice. A particle closer than dp/4 has its mirror within dp/2 of it: the
+   wall runs through a particle layer and compresses it.
+------------------------------------------------------------------------- */
+
+void FixWallSPHExlo::check_placement()
+{
+  double **x = atom->x;
+  const int *mask = atom->mask;
+  const double shift = velocity * (current_time() - start_time);
+  for (const auto &w : walls) {
+    const double plane = w.origin + shift;
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const double dp = particle_spacing(i);
+      const double d = w.side * (x[i][w.axis] - plane);
+      if (d < 0.25 * dp)
+        error->one(FLERR,
+                   "fix wall/sph/exlo: atom {} is {:.6g} from wall {} at {} = {:.6g}, less than a "
+                   "quarter of its particle spacing {:.6g}: the wall runs through a particle "
+                   "layer; place it half a spacing outside the outer layer",
+                   atom->tag[i], d, FACES[2 * w.axis + (w.side > 0 ? 0 : 1)], "xyz"[w.axis], plane,
+                   dp);
+    }
+  }
+}
+
+// (m / rho0)^(1/d), with the ring mass m = 2 pi r rho0 A in axisymmetry
+double FixWallSPHExlo::particle_spacing(int i) const
+{
+  int dim = 0;
+  const auto *materials =
+      static_cast<const MaterialTable *>(force->pair->extract("sph/exlo:materials", dim));
+  const double rho0 = materials->of_type(atom->type[i]).rho0;
+  const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+  if (utils::strmatch(force->pair_style, "^sph/exlo/rz"))
+    return std::sqrt(m / (2.0 * M_PI * atom->x[i][0] * rho0));
+  return std::pow(m / rho0, 1.0 / domain->dimension);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -52,6 +52,8 @@ class FixWallSPHExlo : public Fix, public SPHExlo_NS::MirrorSource {
 
   double current_time() const;
   void check_crossing(bool reflect);
+  void check_placement();
+  double particle_spacing(int i) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -295,6 +295,18 @@ void PairSPHExlo::init_style()
     if (source) mirror_sources.push_back(source);
   }
 
+  // one wall per face: two would both reflect the same particles
+  std::vector<MirrorPlane> planes;
+  for (auto *source : mirror_sources) source->append_planes(planes);
+  for (std::size_t a = 0; a < planes.size(); a++)
+    for (std::size_t b = a + 1; b < planes.size(); b++)
+      if (planes[a].axis == planes[b].axis && planes[a].side == planes[b].side)
+        error->all(FLERR,
+                   "pair_style {}: two walls on face {}{} (at {} and {}, from two fix "
+                   "wall/sph/exlo commands); one wall per face",
+                   force->pair_style, "xyz"[planes[a].axis], planes[a].side > 0 ? "lo" : "hi",
+                   planes[a].position, planes[b].position);
+
   const int dim = domain->dimension;
   kern = Kernel(kernel_type, dim, h_input);
   viscosity = make_viscosity(viscosity_type, alpha, beta, eta2, h_input);
@@ -387,6 +399,7 @@ void PairSPHExlo::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   begin_evaluation();
+  if (update->setupflag) check_coincident();
   if (density_summation) sum_density();
 
   const int nall = atom->nlocal + atom->nghost;
@@ -784,6 +797,32 @@ void PairSPHExlo::finish_rates()
 double PairSPHExlo::viscous_signal_of(double c, double mu) const
 {
   return std::visit([&](const auto &visc) { return visc.signal(c, mu); }, viscosity);
+}
+
+/* ----------------------------------------------------------------------
+   two particles at one position have no direction between them: the kernel
+   gradient vanishes and they never separate (continuity), or their density
+   doubles (summation). Checked at the setup of every run.
+------------------------------------------------------------------------- */
+
+void PairSPHExlo::check_coincident() const
+{
+  double **x = atom->x;
+  const double tiny_sq = 1.0e-12 * kern.h * kern.h;
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      if (dx * dx + dy * dy + dz * dz <= tiny_sq)
+        error->one(FLERR,
+                   "pair_style {}: atoms {} and {} are at the same position ({:.6g}, {:.6g}, "
+                   "{:.6g}) at step {}",
+                   force->pair_style, atom->tag[i], atom->tag[j], x[i][0], x[i][1], x[i][2],
+                   update->ntimestep);
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------

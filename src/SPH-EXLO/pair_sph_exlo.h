@@ -115,6 +115,7 @@ class PairSPHExlo : public Pair {
   void correct_gradient(const double *moment, double scale, double L[3][3], double &drho_i,
                         double rho_i) const;
   void check_isolated(int i) const;
+  void check_coincident() const;
   void allocate();
   void grow_work_arrays();
   void destroy_work_arrays();

@@ -37,7 +37,9 @@ namespace State {
     PRESSURE = 43,   // pressure of the EOS at the current density and energy, zero in
                      // tension once failed: what the pair style and the output use
     SOUND_SPEED = 44,  // bulk sound speed of the EOS at the same state
-    NCOLUMNS = 45
+    X_END = 45,      // unwrapped position at the end of the last step: 45..47; a change
+                     // between runs (change_box remap, displace_atoms) leaves the state stale
+    NCOLUMNS = 48
   };
   // number of leading columns documented as per-atom output of the fix
   constexpr int NPUBLIC = 9;

@@ -1,0 +1,177 @@
+"""Run guards: inputs and runs that used to end with rc 0 and a wrong answer now stop
+with an error (or warn) that names the command, the atom, the step and the value.
+Each test reproduces one failure of a new-user trial; on the code before the guards
+every one of them ran silently."""
+
+import pytest
+
+import sphexlo
+from lammps import LMP_STYLE_ATOM, LMP_TYPE_ARRAY
+
+from conftest import IRON
+
+# a 6 x 6 x 6 block of iron particles, spacing 1 mm, non-periodic
+BLOCK = [
+    "units si", "boundary s s s", "atom_style atomic", "lattice sc 1.0e-3",
+    "region box block 0 6 0 6 0 6", "create_box 1 box", "create_atoms 1 box",
+    "mass 1 7.85e-6", "neighbor 2.0e-4 bin",
+    "pair_style sph/exlo 1.2e-3", f"pair_coeff * * {IRON} ArmcoIron",
+]
+
+
+def run_commands(lmp, commands):
+    for command in commands:
+        lmp.command(command)
+
+
+def error_of(lmp, commands):
+    with pytest.raises(Exception) as info:
+        run_commands(lmp, commands)
+    return str(info.value)
+
+
+def log_of(tmp_path, commands):
+    """The log of a run that completes."""
+    log = tmp_path / "log.lammps"
+    lmp = sphexlo.lammps(cmdargs=["-log", str(log), "-screen", "none", "-nocite"])
+    try:
+        run_commands(lmp, commands)
+    finally:
+        lmp.close()
+    return log.read_text()
+
+
+def test_compute_before_the_first_run_is_an_error_not_a_crash(lmp):
+    run_commands(lmp, BLOCK + ["fix int all sph/exlo cfl 0.3",
+                               "compute s all sph/exlo/atom rho p seqv"])
+    with pytest.raises(Exception) as info:
+        lmp.numpy.extract_compute("s", LMP_STYLE_ATOM, LMP_TYPE_ARRAY)
+    assert "compute sph/exlo/atom s: no values before the first run" in str(info.value)
+    lmp.command("run 0")
+    values = lmp.numpy.extract_compute("s", LMP_STYLE_ATOM, LMP_TYPE_ARRAY)
+    assert values[:, 0].min() == pytest.approx(7850.0)
+
+
+# two blocks 4 mm apart closing at 2 x 400 m/s: the contact compresses them, so the
+# stable step shrinks below a fixed step that was fine in free flight
+COLLISION = [
+    "units si", "boundary s s s", "atom_style atomic", "lattice sc 1.0e-3",
+    "region box block -1 24 -1 6 -1 6", "create_box 1 box",
+    "region a block 0 9.5 0 5 0 5", "region b block 13 22.5 0 5 0 5",
+    "create_atoms 1 region a", "create_atoms 1 region b", "group a region a",
+    "group b region b", "mass 1 7.85e-6", "neighbor 2.0e-4 bin",
+    "pair_style sph/exlo 1.2e-3", f"pair_coeff * * {IRON} ArmcoIron",
+    "velocity a set 400.0 0 0 units box", "velocity b set -400.0 0 0 units box",
+]
+
+
+def test_fixed_step_above_the_stable_step_stops_the_run(lmp):
+    # 2e-7 s is 1.7 stable steps of the free iron (h / (c_L + v) = 1.2e-7 s)
+    text = error_of(lmp, COLLISION + ["timestep 2.0e-7", "fix int all sph/exlo", "run 10"])
+    assert "fix sph/exlo: the fixed time step 2e-07 is" in text
+    assert "times the stable step" in text and "of atom" in text and "at step 10" in text
+
+
+def test_fixed_step_check_can_warn_instead(tmp_path):
+    log = log_of(tmp_path, COLLISION + ["timestep 2.0e-7", "fix int all sph/exlo cfl_limit 1.0 warn",
+                                        "run 20"])
+    assert log.count("WARNING: fix sph/exlo: the fixed time step 2e-07 is") == 1
+    assert "(warned once)" in log
+
+
+def test_a_stable_fixed_step_passes(lmp):
+    run_commands(lmp, COLLISION + ["timestep 3.0e-8", "fix int all sph/exlo", "run 20"])
+
+
+def test_energy_check_stops_a_run_whose_energy_drifts(lmp):
+    # an unstable step (warned only) lets the energy grow until the watchdog stops it
+    text = error_of(lmp, COLLISION + [
+        "timestep 2.4e-7", "fix int all sph/exlo cfl_limit 1.0 warn energy_check 0.01 every 5",
+        "run 2000"])
+    assert "fix sph/exlo: total energy" in text and "above energy_check 0.01" in text
+
+
+def test_energy_check_passes_a_sound_run(lmp):
+    run_commands(lmp, COLLISION + ["fix int all sph/exlo cfl 0.3 energy_check 0.005 every 10",
+                                   "run 200"])
+
+
+@pytest.mark.parametrize("value", ["-1", "abc"])
+def test_energy_check_bad_value(lmp, value):
+    text = error_of(lmp, BLOCK + [f"fix int all sph/exlo energy_check {value}"])
+    assert "fix sph/exlo: energy_check" in text
+
+
+def test_two_walls_on_one_face_are_an_error(lmp):
+    text = error_of(lmp, BLOCK + ["fix int all sph/exlo cfl 0.3",
+                                  "fix w1 all wall/sph/exlo zlo -0.5e-3",
+                                  "fix w2 all wall/sph/exlo zlo -0.5e-3", "run 0"])
+    assert "two walls on face zlo" in text
+
+
+def test_fix_deform_is_refused(lmp):
+    text = error_of(lmp, ["units si", "atom_style atomic", "lattice sc 1.0e-3",
+                          "region box block 0 6 0 6 0 6", "create_box 1 box", "create_atoms 1 box",
+                          "mass 1 7.85e-6", "neighbor 2.0e-4 bin", "pair_style sph/exlo 1.2e-3",
+                          f"pair_coeff * * {IRON} ArmcoIron", "fix int all sph/exlo cfl 0.3",
+                          "fix d all deform 1 x erate 1e5 remap x", "run 10"])
+    assert "fix sph/exlo: fix d (deform) changes the positions" in text
+
+
+def test_mass_of_the_wrong_dimension_is_an_error(lmp):
+    # 2-D: the mass per unit thickness is rho0 dx^2 = 7.85e-3; the 3-D value is 1000x smaller
+    text = error_of(lmp, ["units si", "dimension 2", "boundary s s p", "atom_style atomic",
+                          "lattice sq 1.0e-3", "region box block 0 6 0 6 -0.5 0.5",
+                          "create_box 1 box", "create_atoms 1 box", "mass 1 7.85e-6",
+                          "neighbor 2.0e-4 bin", "pair_style sph/exlo 1.2e-3",
+                          f"pair_coeff * * {IRON} ArmcoIron", "fix int all sph/exlo cfl 0.3",
+                          "run 0"])
+    assert "fix sph/exlo: the mass of atom type 1 is 7.85e-06" in text
+    assert "needs about 0.00785" in text
+
+
+def test_tiny_mass_is_an_error(lmp):
+    commands = [c if not c.startswith("mass") else "mass 1 1e-300" for c in BLOCK]
+    text = error_of(lmp, commands + ["fix int all sph/exlo cfl 0.3", "run 0"])
+    assert "the mass of atom type 1 is 1e-300" in text and "needs about 7.85e-06" in text
+
+
+def test_sphere_style_without_mass_names_the_mass(lmp):
+    commands = [c.replace("atom_style atomic", "atom_style sphere") for c in BLOCK if not c.startswith("mass")]
+    text = error_of(lmp, commands + ["fix int all sph/exlo cfl 0.3", "run 0"])
+    assert "the mass of atom" in text and "needs about 7.85e-06" in text
+
+
+def test_wall_through_a_particle_layer_is_an_error(lmp):
+    # the first layer is at z = 0: a wall there runs through it
+    text = error_of(lmp, BLOCK + ["fix int all sph/exlo cfl 0.3", "fix w all wall/sph/exlo zlo 0.0",
+                                  "run 0"])
+    assert "from wall zlo at z = 0, less than a quarter of its particle spacing 0.001" in text
+
+
+def test_wall_half_a_spacing_out_passes(lmp):
+    run_commands(lmp, BLOCK + ["fix int all sph/exlo cfl 0.3", "fix w all wall/sph/exlo zlo -0.5e-3",
+                               "run 5"])
+
+
+def test_wall_normal_to_a_dimension_made_periodic_is_an_error(lmp):
+    text = error_of(lmp, BLOCK + ["fix int all sph/exlo cfl 0.3", "fix w all wall/sph/exlo zlo -0.5e-3",
+                                  "run 0", "change_box all boundary s s p", "run 1"])
+    assert "wall zlo is normal to the periodic dimension z" in text
+
+
+def test_coincident_particles_are_named(lmp):
+    text = error_of(lmp, BLOCK + ["create_atoms 1 single 2 2 2", "fix int all sph/exlo cfl 0.3",
+                                  "run 0"])
+    assert "are at the same position" in text and "atoms" in text
+
+
+def test_change_box_remap_warns_that_the_state_is_stale(tmp_path):
+    log = log_of(tmp_path, BLOCK + ["fix int all sph/exlo cfl 0.3", "run 5",
+                                    "change_box all x scale 1.1 remap", "run 5"])
+    assert "WARNING: fix sph/exlo: " in log and "atoms moved since the last run" in log
+
+
+def test_continued_run_does_not_warn(tmp_path):
+    log = log_of(tmp_path, BLOCK + ["fix int all sph/exlo cfl 0.3", "run 5", "run 5"])
+    assert "moved since the last run" not in log
