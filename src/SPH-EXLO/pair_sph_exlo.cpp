@@ -19,6 +19,7 @@
 #include "pair_sph_exlo.h"
 
 #include "atom.h"
+#include "citeme.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -47,6 +48,26 @@
 using namespace LAMMPS_NS;
 using namespace SPHExlo_NS;
 
+static const char cite_sphexlo[] =
+    "SPH-EXLO package: solid-mechanics SPH for extreme deformation in LAMMPS\n\n"
+    "@TechReport{LeeCho2011,\n"
+    " author = {M. Lee and Y. Cho},\n"
+    " title = {Integration of 3-Dim {SPH} Scheme into the {ExLO} Code},\n"
+    " institution = {Sejong University},\n"
+    " year = 2011,\n"
+    " note = {In Korean, with an English abstract}\n"
+    "}\n\n"
+    "@Article{Libersky1993,\n"
+    " author = {L. D. Libersky and A. G. Petschek and T. C. Carney and J. R. Hipp and "
+    "F. A. Allahdadi},\n"
+    " title = {High Strain {L}agrangian Hydrodynamics: A Three-Dimensional {SPH} Code for "
+    "Dynamic Material Response},\n"
+    " journal = {J. Comput. Phys.},\n"
+    " year = 1993,\n"
+    " volume = 109,\n"
+    " pages = {67--75}\n"
+    "}\n\n";
+
 // reverse communication: drho, de, L(9), mu_max, xsph(3), count, then M(9) with the
 // gradient correction and the per-atom sum of a derived style (the hoop factor of rz)
 static constexpr int COMM_REVERSE_BASE = 16;
@@ -70,6 +91,7 @@ PairSPHExlo::PairSPHExlo(LAMMPS *lmp) :
   manybody_flag = 1;
   comm_forward = 1;    // the summed density
   comm_reverse = COMM_REVERSE_BASE + 9 + 1;
+  if (lmp->citeme) lmp->citeme->add(cite_sphexlo);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -234,9 +256,22 @@ void PairSPHExlo::read_materials(const std::string &file, const std::vector<std:
   std::string path = utils::get_potential_file_path(file);
   if (path.empty()) path = file;
 
+  // rank 0 reads the file and broadcasts its text (or why it could not be read); every
+  // rank parses the same text
+  std::string text, failure;
+  if (comm->me == 0) {
+    try {
+      text = read_material_text(path);
+    } catch (MaterialError &e) {
+      failure = e.what();
+    }
+  }
+  broadcast(failure);
+  if (!failure.empty()) error->all(FLERR, "pair_coeff sph/exlo: {}", failure);
+  broadcast(text);
   std::vector<Material> all;
   try {
-    all = read_material_file(path);
+    all = parse_material_text(text, path);
   } catch (MaterialError &e) {
     error->all(FLERR, "pair_coeff sph/exlo: {}", e.what());
   }

@@ -120,6 +120,7 @@ class PairSPHExlo : public Pair {
   void grow_work_arrays();
   void destroy_work_arrays();
   void read_materials(const std::string &file, const std::vector<std::string> &names);
+  void broadcast(std::string &text) const;
 };
 
 }    // namespace LAMMPS_NS

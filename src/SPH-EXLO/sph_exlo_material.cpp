@@ -248,7 +248,7 @@ std::vector<Material> parse_material_text(const std::string &text, const std::st
   return materials;
 }
 
-std::vector<Material> read_material_file(const std::string &path)
+std::string read_material_text(const std::string &path)
 {
   // an ifstream opens a directory without complaint and then reads nothing, which
   // would be reported as a file without materials
@@ -260,7 +260,12 @@ std::vector<Material> read_material_file(const std::string &path)
   std::stringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw MaterialError("cannot read material file " + path);
-  return parse_material_text(buffer.str(), path);
+  return buffer.str();
+}
+
+std::vector<Material> read_material_file(const std::string &path)
+{
+  return parse_material_text(read_material_text(path), path);
 }
 
 }    // namespace SPHExlo_NS

@@ -52,6 +52,9 @@ struct Material {
 // parse the text of a material file; 'source' names it in error messages
 std::vector<Material> parse_material_text(const std::string &text, const std::string &source);
 
+// the text of a material file (MaterialError if it is a directory or cannot be read)
+std::string read_material_text(const std::string &path);
+
 // read and parse a file; a path that cannot be opened, is a directory or cannot be read
 // is a MaterialError naming the path
 std::vector<Material> read_material_file(const std::string &path);

@@ -53,3 +53,25 @@ def test_cli():
     assert out.stdout.strip() == f"sphexlo {sphexlo.__version__}"
     out = subprocess.run([exe, "plugin-dir"], capture_output=True, text=True, timeout=60)
     assert out.stdout.strip() == sphexlo.plugin_dir()
+
+
+def test_citation_of_the_method_is_registered(tmp_path):
+    """A run with pair_style sph/exlo lists the method paper and the package in the
+    citation file of LAMMPS (-cite)."""
+    import sphexlo
+
+    from conftest import IRON
+
+    cite = tmp_path / "cite.bib"
+    lmp = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-cite", str(cite)])
+    try:
+        for command in ["units si", "atom_style atomic", "lattice sc 1.0e-3",
+                        "region box block 0 3 0 3 0 3", "create_box 1 box", "create_atoms 1 box",
+                        "mass 1 7.85e-6", "neighbor 2.0e-4 bin", "pair_style sph/exlo 1.2e-3",
+                        f"pair_coeff * * {IRON} ArmcoIron", "fix int all sph/exlo cfl 0.3",
+                        "run 0"]:
+            lmp.command(command)
+    finally:
+        lmp.close()
+    text = cite.read_text()
+    assert "SPH-EXLO package" in text and "LeeCho2011" in text and "Libersky1993" in text
