@@ -156,7 +156,7 @@ void FixSPHExlo::init()
                    mat.name, t, mat.eos->uses_energy() ? "eos" : "strength",
                    mat.eos->uses_energy() ? mat.eos->style() : mat.strength->style());
     }
-  guards->init(*materials, h, cfl > 0.0);
+  guards->init(cfl > 0.0);
   initialize_new_atoms();
 }
 
@@ -285,6 +285,8 @@ void FixSPHExlo::setup(int /*vflag*/)
     const double stable = stable_dt(1.0, tag_limit, c_limit, v_limit);
     guards->check_time_step(update->dt, stable, tag_limit);
   }
+  if (!masses_checked) guards->check_masses(*materials, rates->nearest);
+  masses_checked = true;
   guards->start_run(compute_vector(2));
 }
 

@@ -60,6 +60,7 @@ class FixSPHExlo : public Fix {
   const SPHExlo_NS::ParticleRates *rates;
   double h;               // smoothing length of the pair style
   std::unique_ptr<SPHExloGuards> guards;
+  bool masses_checked = false;    // at the first set-up of this fix
 
   double cfl;             // Courant factor, 0 = fixed time step
   double dtmin, dtmax;    // floor and ceiling of the adaptive step, 0 = automatic / none

@@ -309,6 +309,17 @@ void PairSPHExlo::read_materials(const std::string &file, const std::vector<std:
       if (comm->me == 0) error->warning(FLERR, "pair_coeff sph/exlo: {}", warning);
 }
 
+// a string from rank 0 to every rank
+void PairSPHExlo::broadcast(std::string &text) const
+{
+  bigint size = text.size();
+  MPI_Bcast(&size, 1, MPI_LMP_BIGINT, 0, world);
+  text.resize(size);
+  if (size > 0) MPI_Bcast(&text[0], static_cast<int>(size), MPI_CHAR, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
 void PairSPHExlo::init_style()
 {
   auto fixes = modify->get_fix_by_style("^sph/exlo$");
@@ -434,7 +445,7 @@ void PairSPHExlo::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   begin_evaluation();
-  if (update->setupflag) check_coincident();
+  if (update->setupflag) check_positions();
   if (density_summation) sum_density();
 
   const int nall = atom->nlocal + atom->nghost;
@@ -835,22 +846,31 @@ double PairSPHExlo::viscous_signal_of(double c, double mu) const
 }
 
 /* ----------------------------------------------------------------------
-   two particles at one position have no direction between them: the kernel
-   gradient vanishes and they never separate (continuity), or their density
-   doubles (summation). Checked at the setup of every run.
+   at the set-up of a run: the distance of every atom to its nearest neighbour
+   (the particle spacing, for the mass check of fix sph/exlo), and at the first
+   set-up two particles at one position, which have no direction between them:
+   the kernel gradient vanishes and they never separate (continuity), or their
+   density doubles (summation)
 ------------------------------------------------------------------------- */
 
-void PairSPHExlo::check_coincident() const
+void PairSPHExlo::check_positions()
 {
   double **x = atom->x;
   const double tiny_sq = 1.0e-12 * kern.h * kern.h;
+  nearest.assign(atom->nlocal + atom->nghost, HUGE_VAL);
+  rates.nearest = nearest.data();
+  const bool first = !positions_checked;
+  positions_checked = true;
   const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = firstneigh[i][jj] & NEIGHMASK;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      if (dx * dx + dy * dy + dz * dz <= tiny_sq)
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      nearest[i] = std::fmin(nearest[i], std::sqrt(rsq));
+      nearest[j] = std::fmin(nearest[j], std::sqrt(rsq));
+      if (first && rsq <= tiny_sq)
         error->one(FLERR,
                    "pair_style {}: atoms {} and {} are at the same position ({:.6g}, {:.6g}, "
                    "{:.6g}) at step {}",

@@ -115,7 +115,9 @@ class PairSPHExlo : public Pair {
   void correct_gradient(const double *moment, double scale, double L[3][3], double &drho_i,
                         double rho_i) const;
   void check_isolated(int i) const;
-  void check_coincident() const;
+  void check_positions();
+  std::vector<double> nearest;    // per atom: distance to the nearest neighbour at set-up
+  bool positions_checked = false;
   void allocate();
   void grow_work_arrays();
   void destroy_work_arrays();

@@ -203,7 +203,7 @@ void PairSPHExloRZ::compute(int eflag, int vflag)
                "pair_style sph/exlo/rz: ghost atoms have no mass; with fix property/atom rmass "
                "add 'ghost yes'");
 
-  if (update->setupflag) check_coincident();
+  if (update->setupflag) check_positions();
   prepare_atoms();
   // the loops specialised on the kernel and on XSPH (the velocity gradient is always
   // needed: the density rate follows from its trace)

@@ -11,23 +11,20 @@
 #include "error.h"
 #include "fix.h"
 #include "force.h"
-#include "lattice.h"
 #include "modify.h"
 #include "update.h"
 
 #include "sph_exlo_args.h"
 
 #include <cmath>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace SPHExlo_NS;
 
-// masses within this factor of rho0 times the volume of a lattice site pass
+// masses within this factor of rho0 dx^d pass (the nearest-neighbour volume of common
+// lattices is within 1.5 of their site volume: fcc a^3/2.83 against a^3/4)
 static constexpr double MASS_TOLERANCE = 2.0;
-// without a lattice the spacing is estimated from h (h is 1.2 to 1.5 spacings in
-// practice): only masses off by more than this factor are reported, as a warning
-static constexpr double MASS_TOLERANCE_NO_LATTICE = 10.0;
-static constexpr double H_PER_SPACING = 1.3;
 
 /* ---------------------------------------------------------------------- */
 
@@ -67,7 +64,7 @@ int SPHExloGuards::settings(int narg, char **arg, int iarg)
 
 /* ---------------------------------------------------------------------- */
 
-void SPHExloGuards::init(const MaterialTable &materials, double h, bool adaptive)
+void SPHExloGuards::init(bool adaptive)
 {
   // fix deform moves the atoms and the box without the velocity gradient that drives
   // density and stress: the state would stay that of the undeformed body
@@ -78,63 +75,54 @@ void SPHExloGuards::init(const MaterialTable &materials, double h, bool adaptive
                "supported with {}",
                cmd, ifix->id, ifix->style, cmd);
   if (!adaptive) cfl_warned = false;
-  check_masses(materials, h);
 }
 
 /* ----------------------------------------------------------------------
-   m / (rho0 V_site) per atom type (or per atom with per-atom masses), with V_site
-   the volume (area in 2d) of a site of the current lattice. In axisymmetry the
-   masses are ring masses 2 pi r rho A and are not checked.
+   m / (rho0 dx^d) per atom type, with dx the distance of each atom to its nearest
+   neighbour at the start (the particle spacing as it is, whatever lattice or data
+   file made it), averaged geometrically over the atoms of the type. In axisymmetry
+   the masses are ring masses 2 pi r rho0 dx^2.
 ------------------------------------------------------------------------- */
 
-void SPHExloGuards::check_masses(const MaterialTable &materials, double h)
+void SPHExloGuards::check_masses(const MaterialTable &materials, const double *nearest)
 {
+  if (!nearest) return;
   const int dim = domain->dimension;
-  const Lattice *lattice = domain->lattice;
-  double site = 0.0;
-  const bool known = lattice && lattice->style != Lattice::NONE && lattice->style != Lattice::CUSTOM &&
-      lattice->nbasis > 0;
-  if (known) {
-    site = lattice->xlattice * lattice->ylattice / lattice->nbasis;
-    if (dim == 3) site *= lattice->zlattice;
-  } else {
-    site = std::pow(h / H_PER_SPACING, dim);
-  }
-  const double tolerance = known ? MASS_TOLERANCE : MASS_TOLERANCE_NO_LATTICE;
-  auto bad = [&](double m, int type) {
-    const double ratio = m / (materials.of_type(type).rho0 * site);
-    return !(ratio >= 1.0 / tolerance && ratio <= tolerance);
-  };
-  auto message = [&](const std::string &what, double m, int type) {
-    const Material &mat = materials.of_type(type);
-    const std::string where = known
-        ? fmt::format("a lattice site of volume {:.6g} (lattice spacing {:.6g})", site,
-                      lattice->xlattice)
-        : fmt::format("a particle spacing of about h/{} = {:.6g}", H_PER_SPACING, h / H_PER_SPACING);
-    return fmt::format("{}: {} is {:.6g}, but material {} (density {:.6g}) on {} needs about "
-                       "{:.6g} (rho0 dx^{}{})",
-                       cmd, what, m, mat.name, mat.rho0, where, mat.rho0 * site, dim,
-                       dim == 2 ? ", per unit thickness in 2d" : "");
-  };
-
-  if (!atom->rmass_flag) {
-    for (int t = 1; t <= atom->ntypes; t++) {
-      if (!bad(atom->mass[t], t)) continue;
-      const std::string text = message(fmt::format("the mass of atom type {}", t), atom->mass[t], t);
-      if (known) error->all(FLERR, text);
-      if (comm->me == 0) error->warning(FLERR, text);
-    }
-    return;
-  }
-  // ring masses of the axisymmetric style: no lattice volume to compare with
-  if (utils::strmatch(force->pair_style, "^sph/exlo/rz")) return;
+  const int ntypes = atom->ntypes;
+  const bool rings = utils::strmatch(force->pair_style, "^sph/exlo/rz");
+  // per type: sum of log(m / (rho0 V)), sum of log dx, count
+  std::vector<double> local(3 * (ntypes + 1), 0.0), global(3 * (ntypes + 1), 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!bad(atom->rmass[i], atom->type[i])) continue;
-    const std::string text = message(fmt::format("the mass of atom {}", atom->tag[i]),
-                                     atom->rmass[i], atom->type[i]);
-    if (known) error->one(FLERR, text);
-    error->warning(FLERR, text);
-    break;
+    const double dx = nearest[i];
+    if (!(dx > 0.0 && std::isfinite(dx))) continue;    // no neighbour within 2h
+    const int t = atom->type[i];
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[t];
+    const double volume = rings ? 2.0 * M_PI * atom->x[i][0] * dx * dx : std::pow(dx, dim);
+    local[3 * t] += std::log(m / (materials.of_type(t).rho0 * volume));
+    local[3 * t + 1] += std::log(dx);
+    local[3 * t + 2] += 1.0;
+  }
+  MPI_Allreduce(local.data(), global.data(), local.size(), MPI_DOUBLE, MPI_SUM, world);
+  for (int t = 1; t <= ntypes; t++) {
+    const double count = global[3 * t + 2];
+    if (count == 0.0) continue;
+    const double ratio = std::exp(global[3 * t] / count);
+    if (ratio >= 1.0 / MASS_TOLERANCE && ratio <= MASS_TOLERANCE) continue;
+    const Material &mat = materials.of_type(t);
+    const double dx = std::exp(global[3 * t + 1] / count);
+    const std::string spacing = fmt::format(
+        "material {} (density {:.6g}) at the particle spacing dx = {:.6g} (mean distance to the "
+        "nearest neighbour) needs",
+        mat.name, mat.rho0, dx);
+    const std::string needed = rings
+        ? fmt::format("ring masses 2 pi r rho0 dx^2 = {:.6g} r", 2.0 * M_PI * mat.rho0 * dx * dx)
+        : fmt::format("about {:.6g} (rho0 dx^{}{})", mat.rho0 * std::pow(dx, dim), dim,
+                      dim == 2 ? ", per unit thickness in 2d" : "");
+    if (atom->rmass)
+      error->all(FLERR, "{}: the masses of atom type {} are {:.3g} times what {} {}", cmd, t, ratio,
+                 spacing, needed);
+    error->all(FLERR, "{}: the mass of atom type {} is {:.6g}, but {} {}", cmd, t, atom->mass[t],
+               spacing, needed);
   }
 }
 

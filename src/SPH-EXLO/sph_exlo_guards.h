@@ -25,7 +25,10 @@ class SPHExloGuards : protected Pointers {
   // cfl_limit C [error|warn] and energy_check tol [every N] at arg[iarg]; returns the
   // index of the next keyword, or iarg if arg[iarg] is none of them
   int settings(int narg, char **arg, int iarg);
-  void init(const SPHExlo_NS::MaterialTable &materials, double h, bool adaptive);
+  void init(bool adaptive);
+  // masses against rho0 dx^d, with dx the distance of each local atom to its nearest
+  // neighbour (ParticleRates::nearest of a set-up evaluation)
+  void check_masses(const SPHExlo_NS::MaterialTable &materials, const double *nearest);
   // the total energy at the start of a run, the reference of the energy check
   void start_run(double total_energy);
   // a fixed time step dt against the stable step h / signal of atom tag (Courant 1)
@@ -42,7 +45,6 @@ class SPHExloGuards : protected Pointers {
   int energy_every = 100;
   double energy_start = 0.0;
 
-  void check_masses(const SPHExlo_NS::MaterialTable &materials, double h);
 };
 
 }    // namespace LAMMPS_NS

@@ -96,10 +96,23 @@ def test_adaptive_step_is_stable_up_to_cfl_one(tmp_path):
 @pytest.mark.parametrize("dt", ["3.0e-7", "1.0e-6"])
 def test_too_large_fixed_step_stops_with_a_message(tmp_path, dt):
     """A fixed step 2.6x (3e-7 s) and 8.6x (1e-6 s) the cfl-1 step of the reference
-    Taylor run blows up; it must stop with a LAMMPS error naming the atom, the step and
-    the quantity (negative density, a wall crossed, a non-finite value) before any NaN
-    reaches the thermo output."""
+    Taylor run is refused by the time-step guard of fix sph/exlo, which names the ratio,
+    the atom and the step, before the run can go wrong."""
     script = taylor_with(tmp_path, f"timestep {dt}\nfix int all sph/exlo")
+    with pytest.raises(RuntimeError) as info:
+        run_lmp(str(script), cwd=tmp_path, variables={"dumpfile": tmp_path / "d"})
+    text = str(info.value)
+    assert "fix sph/exlo: the fixed time step" in text and "times the stable step" in text
+    assert "of atom" in text and "at step" in text
+
+
+@pytest.mark.parametrize("dt", ["3.0e-7", "1.0e-6"])
+def test_too_large_fixed_step_past_the_guard_stops_with_a_message(tmp_path, dt):
+    """With the time-step guard relaxed (cfl_limit 100, warn) the run blows up; it must
+    still stop with a LAMMPS error naming the atom, the step and the quantity (negative
+    density, a wall crossed, a non-finite value) before any NaN reaches the thermo
+    output."""
+    script = taylor_with(tmp_path, f"timestep {dt}\nfix int all sph/exlo cfl_limit 100 warn")
     with pytest.raises(RuntimeError) as info:
         run_lmp(str(script), cwd=tmp_path, variables={"dumpfile": tmp_path / "d"})
     text = str(info.value)

@@ -139,7 +139,7 @@ def test_tiny_mass_is_an_error(lmp):
 def test_sphere_style_without_mass_names_the_mass(lmp):
     commands = [c.replace("atom_style atomic", "atom_style sphere") for c in BLOCK if not c.startswith("mass")]
     text = error_of(lmp, commands + ["fix int all sph/exlo cfl 0.3", "run 0"])
-    assert "the mass of atom" in text and "needs about 7.85e-06" in text
+    assert "the masses of atom type 1 are" in text and "needs about 7.85e-06" in text
 
 
 def test_wall_through_a_particle_layer_is_an_error(lmp):
