@@ -42,6 +42,16 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 using namespace SPHExlo_NS;
 
+// custom per-atom properties (fix property/atom d_NAME) that set the initial state of
+// new atoms and carry it through write_data / read_data: name and state column
+static const char *const STATE_PROPERTY_NAMES[] = {"sph_rho", "sph_e",   "sph_sxx", "sph_syy",
+                                                   "sph_szz", "sph_sxy", "sph_sxz", "sph_syz",
+                                                   "sph_epsp", "sph_damage"};
+static const int STATE_PROPERTY_COLUMNS[] = {State::RHO,   State::ENERGY,    State::S,
+                                             State::S + 1, State::S + 2,     State::S + 3,
+                                             State::S + 4, State::S + 5,     State::EPSP,
+                                             State::DAMAGE};
+
 // what a ghost atom needs of the state: rho, e, S(6), v(3), damage, pressure, sound speed
 static constexpr int FORWARD_SIZE = 14;
 
@@ -64,6 +74,8 @@ FixSPHExlo::FixSPHExlo(LAMMPS *lmp, int narg, char **arg) :
   extvector = 1;
   extlist = new int[5]{1, 1, 1, 0, 1};
   comm_forward = FORWARD_SIZE;
+  wd_header = 1;    // only to warn when write_data cannot hold the state
+  for (int &index : property_index) index = -1;
 
   guards = std::make_unique<SPHExloGuards>(lmp, "fix sph/exlo");
   int iarg = 3;
@@ -157,7 +169,24 @@ void FixSPHExlo::init()
                    mat.eos->uses_energy() ? mat.eos->style() : mat.strength->style());
     }
   guards->init(cfl > 0.0);
+  find_state_properties();
   initialize_new_atoms();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHExlo::find_state_properties()
+{
+  for (int k = 0; k < 10; k++) {
+    int flag = 0, cols = 0;
+    const int index = atom->find_custom(STATE_PROPERTY_NAMES[k], flag, cols);
+    if (index >= 0 && (flag != 1 || cols != 0))
+      error->all(FLERR,
+                 "fix sph/exlo: the custom property {} must be a per-atom floating-point vector "
+                 "(fix property/atom d_{})",
+                 STATE_PROPERTY_NAMES[k], STATE_PROPERTY_NAMES[k]);
+    property_index[k] = index;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -173,6 +202,13 @@ void FixSPHExlo::initialize_new_atoms()
     state[i][State::ENERGY] = 0.0;
     for (int k = 0; k < 6; k++) state[i][State::S + k] = 0.0;
     state[i][State::EPSP] = 0.0;
+    // values given through fix property/atom d_sph_rho ... (a density of 0 is unset)
+    for (int k = 0; k < 10; k++) {
+      if (property_index[k] < 0) continue;
+      const double value = atom->dvector[property_index[k]][i];
+      if (STATE_PROPERTY_COLUMNS[k] != State::RHO || value > 0.0)
+        state[i][STATE_PROPERTY_COLUMNS[k]] = value;
+    }
     state[i][State::INITIALIZED] = 1.0;
     state[i][State::HAS_RATES] = 0.0;
   }
@@ -715,4 +751,39 @@ void *FixSPHExlo::extract(const char *name, int &dim)
   dim = 0;
   if (strcmp(name, "xsph") == 0) return (void *) &xsph_eps;
   return nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   after every run the state goes into the custom properties d_sph_rho ... if
+   they are defined, so that write_data writes it (fix property/atom section)
+------------------------------------------------------------------------- */
+
+void FixSPHExlo::post_run()
+{
+  for (int k = 0; k < 10; k++) {
+    if (property_index[k] < 0) continue;
+    double *values = atom->dvector[property_index[k]];
+    for (int i = 0; i < atom->nlocal; i++)
+      if (state[i][State::INITIALIZED] != 0.0) values[i] = state[i][STATE_PROPERTY_COLUMNS[k]];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   write_data (called on rank 0 for the header): without the custom properties
+   the data file cannot hold the SPH state, and a run read from it would start
+   from the reference state of the materials
+------------------------------------------------------------------------- */
+
+void FixSPHExlo::write_data_header(FILE * /*fp*/, int /*mth*/)
+{
+  int missing = 0;
+  for (int k = 0; k < 10; k++)
+    if (property_index[k] < 0) missing++;
+  if (missing)
+    error->warning(FLERR,
+                   "fix sph/exlo: write_data does not write the SPH state ({} of the 10 "
+                   "properties d_sph_rho d_sph_e d_sph_sxx ... d_sph_damage are not defined with "
+                   "fix property/atom); a run read from the data file starts from the "
+                   "reference state of the materials",
+                   missing);
 }

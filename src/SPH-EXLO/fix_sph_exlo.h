@@ -52,6 +52,8 @@ class FixSPHExlo : public Fix {
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   void *extract(const char *, int &) override;
+  void post_run() override;
+  void write_data_header(FILE *, int) override;
 
  protected:
   double **state;
@@ -61,6 +63,10 @@ class FixSPHExlo : public Fix {
   double h;               // smoothing length of the pair style
   std::unique_ptr<SPHExloGuards> guards;
   bool masses_checked = false;    // at the first set-up of this fix
+  // index of the custom per-atom properties d_sph_rho ... (fix property/atom) that
+  // give new atoms their initial state and keep it across write_data, -1 if absent
+  int property_index[10];
+  void find_state_properties();
 
   double cfl;             // Courant factor, 0 = fixed time step
   double dtmin, dtmax;    // floor and ceiling of the adaptive step, 0 = automatic / none
