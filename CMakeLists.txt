@@ -48,6 +48,14 @@ endif()
 
 # ---------------------------------------------------------------------------
 # locate the host LAMMPS
+# The oldest LAMMPS that SPH-EXLO is built and tested against (CI: Debian 13's package of
+# the 4 Feb 2025 release, tools/build_lammps_openmpi.sh). Older releases are refused at
+# configure time rather than adapted: Debian 12's 29 Sep 2021 lacks utils::missing_cmd_args,
+# Modify::get_fix_by_style, Neighbor::add_request and the Comm::forward_comm/reverse_comm
+# overloads for pair styles, and a compatibility header for them would be code that no
+# test builds.
+set(SPHEXLO_MIN_LAMMPS 20250204)
+set(SPHEXLO_MIN_LAMMPS_STRING "4 Feb 2025")
 include(cmake/FindHostLAMMPS.cmake)
 
 add_library(sphexloplugin MODULE
@@ -61,7 +69,8 @@ add_library(sphexloplugin MODULE
 target_sources(sphexloplugin PRIVATE src/SPH-EXLO/pair_sph_exlo_contact.cpp)
 target_link_libraries(sphexloplugin PRIVATE sphexlo_core sphexlo::lammps)
 target_compile_definitions(sphexloplugin PRIVATE
-  SPHEXLO_VERSION="${PROJECT_VERSION}" LAMMPS_${SPHEXLO_LAMMPS_SIZES})
+  SPHEXLO_VERSION="${PROJECT_VERSION}" SPHEXLO_LAMMPS_VERSION="${SPHEXLO_LAMMPS_VERSION}"
+  LAMMPS_${SPHEXLO_LAMMPS_SIZES})
 set_target_properties(sphexloplugin PROPERTIES PREFIX "" SUFFIX ".so" OUTPUT_NAME "sphexloplugin")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sphexloplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -15,10 +15,15 @@ sys.path.insert(0, os.path.join(os.path.dirname(_HERE), "python"))
 project = "SPH-EXLO"
 author = "SPH-EXLO developers"
 
+# Equations are typeset by MathJax 3 from a local copy, so the pages render with no
+# network: the PyPI package sphinx-mathjax-offline (in the "test" extra) ships MathJax
+# 3.2.2, copies it to _static/mathjax of the build and points mathjax_path at it. The
+# extension's module name has hyphens, as its package installs it.
 extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.napoleon",
     "sphinx.ext.mathjax",
+    "sphinx-mathjax-offline",
 ]
 
 root_doc = "src/index"

@@ -26,5 +26,5 @@ if [ ! -x "$SPHEXLO_VENV/bin/python" ]; then
   python3 -m venv "$SPHEXLO_VENV"
 fi
 echo "sphexlo: building and installing the plugin into $SPHEXLO_VENV"
-"$SPHEXLO_VENV/bin/python" -m pip install -q "$SPHEXLO_ROOT[test]"
+"$SPHEXLO_VENV/bin/python" -m pip install -q "$SPHEXLO_ROOT[wheel,test]"
 export PATH="$SPHEXLO_VENV/bin:$PATH"

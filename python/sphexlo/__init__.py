@@ -61,20 +61,47 @@ def _preload_mpi():
 _MPI_LIBRARY = _preload_mpi()
 
 
-def lammps(*args, **kwargs):
+def lammps(*args, plugin=None, **kwargs):
     """Create a ``lammps.lammps`` instance with the SPH-EXLO plugin loaded.
 
-    Arguments are passed to :class:`lammps.lammps`. The plugin is loaded explicitly,
-    so this works even where the entry point was not picked up (for example when the
-    package is used from a source checkout).
+    Arguments are passed to :class:`lammps.lammps`. The plugin is, in this order: the
+    one LAMMPS already loaded by itself (``LAMMPS_PLUGIN_PATH``, or the ``lammps.plugins``
+    entry point of the wheel), else ``plugin`` (the path of a ``sphexloplugin.so``, for
+    example one built with CMake against your own LAMMPS), else the file named by the
+    environment variable ``SPHEXLO_PLUGIN``, else the one installed in this package.
+    Raises :class:`RuntimeError` when none of them gives the SPH-EXLO styles.
     """
     import lammps as _lammps
 
+    chosen = plugin or os.environ.get("SPHEXLO_PLUGIN") or None
+    if chosen is not None and not os.path.isfile(chosen):
+        where = "plugin=" if plugin else "SPHEXLO_PLUGIN="
+        raise RuntimeError(f"sphexlo: {where}{chosen}: no such plugin file")
     lmp = _lammps.lammps(*args, **kwargs)
-    styles = {tuple(p) for p in lmp.available_plugins()}
-    if ("pair", "sph/exlo") not in styles:
-        lmp.command(f"plugin load {plugin_path()}")
-    return lmp
+    if ("pair", "sph/exlo") in {tuple(p) for p in lmp.available_plugins()}:
+        return lmp
+    path = chosen or plugin_path()
+    if os.path.isfile(path):
+        lmp.command(f"plugin load {path}")
+        if ("pair", "sph/exlo") in {tuple(p) for p in lmp.available_plugins()}:
+            return lmp
+    lmp.close()
+    raise RuntimeError(_no_plugin_message(path))
+
+
+def _no_plugin_message(path):
+    if not os.path.isfile(path):
+        return (f"sphexlo: no SPH-EXLO plugin: {path} does not exist and LAMMPS loaded none "
+                "from LAMMPS_PLUGIN_PATH. Install sphexlo with its plugin (pip install "
+                "'sphexlo[wheel]'), or build the plugin with CMake against your LAMMPS and "
+                "pass sphexlo.lammps(plugin=...) or set SPHEXLO_PLUGIN to its path.")
+    try:
+        ctypes.CDLL(path, mode=ctypes.RTLD_LOCAL)
+        reason = "it loads, but registers no sph/exlo styles"
+    except OSError as exc:
+        reason = str(exc)
+    return (f"sphexlo: LAMMPS could not load the plugin {path}: {reason}. The plugin must "
+            "be built against this LAMMPS and its MPI library.")
 
 
 # The run helper imports numpy: load it on first use, not with every LAMMPS start

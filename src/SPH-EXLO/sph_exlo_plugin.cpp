@@ -14,6 +14,9 @@
 #ifndef SPHEXLO_VERSION
 #define SPHEXLO_VERSION "unknown"
 #endif
+#ifndef SPHEXLO_LAMMPS_VERSION
+#error "SPHEXLO_LAMMPS_VERSION (the LAMMPS version compiled against) must be set by the build"
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -45,12 +48,11 @@ static void *compute_sph_exlo_atom_creator(void *lmp, int narg, char **arg)
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   auto register_plugin = reinterpret_cast<lammpsplugin_regfunc>(regfunc);
-  auto *host = static_cast<LAMMPS *>(lmp);
 
   lammpsplugin_t plugin;
-  // the plugin is ABI-bound to the LAMMPS it was built against; the build pins that
-  // version, so report the host's own version string to the loader
-  plugin.version = host->version;
+  // the LAMMPS version the plugin was compiled against (set by CMake, in LAMMPS's own
+  // "4 Feb 2025" form): the loader compares it with the host's and says so if they differ
+  plugin.version = SPHEXLO_LAMMPS_VERSION;
   plugin.author = "SPH-EXLO developers";
   plugin.handle = handle;
 

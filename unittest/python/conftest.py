@@ -1,6 +1,7 @@
 """Shared fixtures for the LAMMPS-driven tests of SPH-EXLO."""
 
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -8,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-import sphexlo  # loads the MPI library of the wheel before liblammps
+import sphexlo  # loads the MPI library of the wheel (if installed) before liblammps
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 IRON = os.path.join(REPO, "potentials", "iron.sphexlo")
@@ -22,10 +23,27 @@ def lmp():
     instance.close()
 
 
+def lmp_command():
+    """The LAMMPS command line: ``$SPHEXLO_LMP`` if set (for example the ``lmp`` of a LAMMPS
+    built with Open MPI), else the lmp launcher of the environment running the tests."""
+    if os.environ.get("SPHEXLO_LMP"):
+        return shlex.split(os.environ["SPHEXLO_LMP"])
+    return [lmp_executable()]
+
+
 def lmp_executable():
     """The lmp launcher of the environment running the tests."""
     exe = os.path.join(os.path.dirname(sys.executable), "lmp")
     return exe if os.path.exists(exe) else shutil.which("lmp")
+
+
+def mpirun_command():
+    """The MPI launcher command line: ``$SPHEXLO_MPIRUN`` if set (for example
+    ``mpirun.openmpi --oversubscribe``; it must match the MPI of the LAMMPS under test),
+    else the mpirun of the environment running the tests."""
+    if os.environ.get("SPHEXLO_MPIRUN"):
+        return shlex.split(os.environ["SPHEXLO_MPIRUN"])
+    return [mpirun_executable()]
 
 
 def mpirun_executable():
@@ -34,12 +52,13 @@ def mpirun_executable():
 
 
 def run_lmp(script_path, nprocs=1, variables=None, cwd=None, timeout=600):
-    """Run an input script with the lmp launcher (under mpirun for nprocs > 1)."""
-    cmd = [lmp_executable(), "-in", script_path, "-log", "none", "-nocite"]
+    """Run an input script with LAMMPS (``lmp_command()``, under ``mpirun_command()`` for
+    nprocs > 1)."""
+    cmd = lmp_command() + ["-in", script_path, "-log", "none", "-nocite"]
     for name, value in (variables or {}).items():
         cmd += ["-var", name, str(value)]
     if nprocs > 1:
-        cmd = [mpirun_executable(), "-np", str(nprocs)] + cmd
+        cmd = mpirun_command() + ["-np", str(nprocs)] + cmd
     proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
     if proc.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")

@@ -18,13 +18,34 @@ PACKAGE = os.path.join(REPO, "python", "sphexlo")
 PLUGIN = os.path.join(REPO, "src", "SPH-EXLO", "sph_exlo_plugin.cpp")
 
 
+# Imported first by the Python that runs Sphinx (through PYTHONPATH): every socket
+# connection fails, so the build shows that the documentation needs no network.
+NO_NETWORK = """
+import socket
+
+
+def _no_network(*args, **kwargs):
+    raise OSError("test_docs: network access during the documentation build")
+
+
+socket.socket.connect = _no_network
+socket.socket.connect_ex = _no_network
+socket.create_connection = _no_network
+socket.getaddrinfo = _no_network
+"""
+
+
 @pytest.fixture(scope="module")
 def html(tmp_path_factory):
-    """Build the HTML once; return the folder of the pages (the root document is
-    src/index, so the pages are written to <out>/src)."""
+    """Build the HTML once, with no network access; return the folder of the pages (the
+    root document is src/index, so the pages are written to <out>/src)."""
     out = tmp_path_factory.mktemp("doc") / "html"
+    offline = tmp_path_factory.mktemp("offline")
+    (offline / "sitecustomize.py").write_text(NO_NETWORK)
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(offline)] + [p for p in [env.get("PYTHONPATH")] if p])
     cmd = [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-b", "html", DOC, str(out)]
-    proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600)
+    proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=600, env=env)
     assert proc.returncode == 0, (
         f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-6000:]}"
     )
@@ -120,3 +141,28 @@ def test_every_public_python_function_is_documented(html):
     assert not missing_module, f"modules without '.. automodule::' in doc/src/python.rst: {missing_module}"
     assert not undocumented, f"public functions without a docstring: {undocumented}"
     assert not absent, f"public functions missing from python.html: {absent}"
+
+
+def test_equations_render_offline(html):
+    """The pages typeset their equations with the local MathJax copy: a page with a
+    ``.. math::`` block carries the TeX in MathJax's markup and loads a MathJax script
+    that is part of the build output, and no page loads a script from the network."""
+    page = html / "pair_sph_exlo.html"
+    text = read(page)
+    blocks = re.findall(r'<div class="math notranslate nohighlight">\s*(\\\[.*?\\\])\s*</div>',
+                        text, re.S)
+    assert blocks, "no displayed equation in MathJax markup in pair_sph_exlo.html"
+    assert any("\\rho" in b for b in blocks), blocks[:2]
+    scripts = re.findall(r'<script[^>]*\ssrc="([^"]+)"', text)
+    mathjax = [s for s in scripts if "mathjax" in s.lower()]
+    assert mathjax, f"pair_sph_exlo.html loads no MathJax script: {scripts}"
+    for src in mathjax:
+        assert not re.match(r"(https?:)?//", src), f"MathJax from the network: {src}"
+        path = (page.parent / src.split("?")[0]).resolve()
+        assert path.is_file(), f"{src} is not in the build output ({path})"
+        assert path.stat().st_size > 100_000 and b"MathJax" in path.read_bytes(), path
+    for name in os.listdir(html):
+        if name.endswith(".html"):
+            remote = [s for s in re.findall(r'<script[^>]*\ssrc="([^"]+)"', read(html / name))
+                      if re.match(r"(https?:)?//", s)]
+            assert not remote, f"{name} loads scripts from the network: {remote}"

@@ -11,7 +11,7 @@ import pytest
 from sphexlo import analysis, taylor
 from sphexlo.run import FIELDS, Scene, replace_pair_coeff
 
-from conftest import IRON, REPO, mpirun_executable
+from conftest import IRON, REPO, mpirun_command
 
 EXAMPLES = os.path.join(REPO, "examples")
 PLATE = os.path.join(EXAMPLES, "plate-impact", "in.plate_impact")
@@ -285,7 +285,7 @@ if rank == 0:
     assert np.abs(dump["p"] - fields["p"]).max() < 1e-9 * np.abs(fields["p"]).max()
 print("rank", rank, "of", nprocs, "atoms", len(fields["id"]), flush=True)
 """
-    cmd = [mpirun_executable(), "-np", "2", sys.executable, "-c", code]
+    cmd = mpirun_command() + ["-np", "2", sys.executable, "-c", code]
     out = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stdout + out.stderr
     assert sorted(l for l in out.stdout.splitlines() if l.startswith("rank")) == [
