@@ -18,9 +18,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SPHEXLO_BUILD_TESTS "Build the C++ unit tests (GoogleTest)" OFF)
+# OFF: only the Python package and material files, for use with a plugin built on its own
+# (pip install --no-build-isolation -C cmake.define.SPHEXLO_BUILD_PLUGIN=OFF, see README)
+option(SPHEXLO_BUILD_PLUGIN "Build the LAMMPS plugin" ON)
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS src/ folder to build against (headers only)")
 set(LAMMPS_DIR "" CACHE PATH "Folder with LAMMPSConfig.cmake of an installed LAMMPS")
 set(SPHEXLO_LAMMPS_SIZES "SMALLBIG" CACHE STRING "LAMMPS_SIZES of the host (SMALLBIG, BIGBIG, SMALLSMALL)")
+
+if(SKBUILD)
+  # pip install: the material files go inside the Python package, with or without the plugin
+  install(DIRECTORY potentials/ DESTINATION sphexlo/potentials FILES_MATCHING PATTERN "*.sphexlo")
+endif()
+if(NOT SPHEXLO_BUILD_PLUGIN AND NOT SPHEXLO_BUILD_TESTS)
+  return()
+endif()
 
 # ---------------------------------------------------------------------------
 # the LAMMPS-free physics core: kernels, EOS, strength, material files
@@ -41,7 +52,6 @@ if(SPHEXLO_BUILD_TESTS)
   add_subdirectory(unittest/cpp)
 endif()
 
-option(SPHEXLO_BUILD_PLUGIN "Build the LAMMPS plugin" ON)
 if(NOT SPHEXLO_BUILD_PLUGIN)
   return()
 endif()
@@ -80,7 +90,6 @@ if(SKBUILD)
   # pip install: the plugin sits inside the Python package, which is what the
   # lammps.plugins entry point hands to LAMMPS_PLUGIN_PATH
   install(TARGETS sphexloplugin LIBRARY DESTINATION sphexlo)
-  install(DIRECTORY potentials/ DESTINATION sphexlo/potentials FILES_MATCHING PATTERN "*.sphexlo")
 else()
   include(GNUInstallDirs)
   install(TARGETS sphexloplugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lammps/plugins)
