@@ -14,8 +14,9 @@
 # private apt configuration under the cache folder; the machine's apt sources are left as
 # they are.
 #
-# The build: PKG_PLUGIN, MPI (Open MPI from libopenmpi-dev), shared liblammps, the Python
-# module, installed into <cache>/prefix by `cmake --install`. A finished build is marked
+# The build: PKG_PLUGIN, MPI (Open MPI from libopenmpi-dev), shared liblammps, no other
+# package, installed into <cache>/prefix by `cmake --install` (the Python module is
+# installed from <cache>/src/python by the README's cluster commands). A finished build is marked
 # by <cache>/stamp, which holds the version and the options; a later run with the same
 # stamp reuses it. Variables:
 #   SPHEXLO_LAMMPS_CACHE  cache folder (default /var/cache/sphexlo-lammps-<version>)
@@ -61,6 +62,7 @@ flock 9   # one build at a time in this cache
 if [ -f "$cache/stamp" ] && [ "$(cat "$cache/stamp")" = "$stamp_text" ] \
    && [ -x "$cache/prefix/bin/lmp" ]; then
   say "reusing the LAMMPS $upstream build in $cache"
+  echo "from the cache" > "$cache/last-run"
   echo "$cache"
   exit 0
 fi
@@ -117,4 +119,5 @@ cmake --install "$cache/build" > "$cache/install.log" 2>&1 \
 t2=$SECONDS
 echo "$stamp_text" > "$cache/stamp"
 say "LAMMPS $upstream: source $((t1 - t0)) s, build and install $((t2 - t1)) s"
+echo "built from scratch: source $((t1 - t0)) s, build and install $((t2 - t1)) s" > "$cache/last-run"
 echo "$cache"
