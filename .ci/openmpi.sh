@@ -124,9 +124,13 @@ touch old-lammps/src/lammps.h
 if cmake -S "$root" -B build-old -D LAMMPS_SOURCE_DIR="$work/old-lammps/src" > old.log 2>&1; then
   die "configuring against LAMMPS 29 Sep 2021 succeeded; it must be refused"
 fi
-grep -q "SPH-EXLO needs LAMMPS 4 Feb 2025 or newer" old.log \
-  || { cat old.log; die "the refusal of LAMMPS 29 Sep 2021 does not give the reason"; }
-say "LAMMPS 29 Sep 2021 refused at configure time: $(grep -o 'SPH-EXLO needs LAMMPS.*version 29 Sep 2021' old.log | head -n 1)"
+refusal=$(tr -s ' \n' ' ' < old.log)   # CMake wraps the message
+refusal=${refusal#*CMake Error at }
+case $refusal in
+  *"SPH-EXLO needs LAMMPS 4 Feb 2025 or newer"*"version 29 Sep 2021"*) ;;
+  *) cat old.log; die "the refusal of LAMMPS 29 Sep 2021 does not give the reason" ;;
+esac
+say "LAMMPS 29 Sep 2021 refused at configure time: ${refusal%%Call Stack*}"
 t_old=$((SECONDS - t0))
 
 # 4. the MPI and restart tests against the Open MPI LAMMPS, in the README's environment
