@@ -78,18 +78,25 @@ def lammps(*args, plugin=None, **kwargs):
         where = "plugin=" if plugin else "SPHEXLO_PLUGIN="
         raise RuntimeError(f"sphexlo: {where}{chosen}: no such plugin file")
     lmp = _lammps.lammps(*args, **kwargs)
-    if ("pair", "sph/exlo") in {tuple(p) for p in lmp.available_plugins()}:
+    if lmp.has_style("pair", "sph/exlo"):
         return lmp
     path = chosen or plugin_path()
     if os.path.isfile(path):
         lmp.command(f"plugin load {path}")
-        if ("pair", "sph/exlo") in {tuple(p) for p in lmp.available_plugins()}:
+        if lmp.has_style("pair", "sph/exlo"):
             return lmp
+    # (the loaded plugins are one list per process; older LAMMPS releases register their
+    # styles only in the instance that loaded them first)
+    elsewhere = ["pair", "sph/exlo"] in lmp.available_plugins(None)
     lmp.close()
-    raise RuntimeError(_no_plugin_message(path))
+    raise RuntimeError(_no_plugin_message(path, elsewhere))
 
 
-def _no_plugin_message(path):
+def _no_plugin_message(path, elsewhere=False):
+    if elsewhere:
+        return ("sphexlo: the SPH-EXLO plugin is loaded by another LAMMPS instance of this "
+                "process, and this LAMMPS version gives its styles only to that instance: "
+                "close it before creating a new one (LAMMPS 22 Jul 2025 shares them)")
     if not os.path.isfile(path):
         return (f"sphexlo: no SPH-EXLO plugin: {path} does not exist and LAMMPS loaded none "
                 "from LAMMPS_PLUGIN_PATH. Install sphexlo with its plugin (pip install "

@@ -35,7 +35,7 @@ import lammps, sphexlo
 os.environ.pop("LAMMPS_PLUGIN_PATH", None)
 ARGS = {ARGS!r}
 def styles(lmp):
-    return {{tuple(p) for p in lmp.available_plugins()}}
+    return {{tuple(p) for p in lmp.available_plugins(None)}}  # 4 Feb 2025 needs an argument
 """
     environ = {k: v for k, v in os.environ.items() if k not in ("SPHEXLO_PLUGIN", "LAMMPS_PLUGIN_PATH")}
     environ.update(env)
