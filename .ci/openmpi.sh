@@ -9,7 +9,8 @@
 #      ranks with Open MPI's mpirun, each compared with the same run of the lammps wheel
 #      (the .venv of tools/setup_env.sh, MPICH) to 1e-10 relative; taylor-rz also with
 #      the plugin of the source-tree route;
-#   3. the configure-time refusal of a LAMMPS older than the minimum;
+#   3. the configure-time refusal of a LAMMPS older than the minimum, and the headers of
+#      an installed LAMMPS whose CMake target names <prefix>/include;
 #   4. the MPI and restart tests of the pytest suite against the Open MPI LAMMPS.
 # Prints the time of each part. Locally, SPHEXLO_SKIP_OPENMPI=1 skips it all (not in CI).
 set -euo pipefail
@@ -131,6 +132,21 @@ case $refusal in
   *) cat old.log; die "the refusal of LAMMPS 29 Sep 2021 does not give the reason" ;;
 esac
 say "LAMMPS 29 Sep 2021 refused at configure time: ${refusal%%Call Stack*}"
+# ... and an installed LAMMPS whose CMake target names <prefix>/include instead of
+# <prefix>/include/lammps (as some releases do) still gives the plugin its headers
+mkdir -p other-prefix/lib
+ln -s "$LAMMPS_PREFIX/include" "$LAMMPS_PREFIX/bin" other-prefix/
+ln -s "$LAMMPS_PREFIX"/lib/liblammps* other-prefix/lib/
+cp -r "$LAMMPS_PREFIX/lib/cmake" other-prefix/lib/
+sed -i 's|"${_IMPORT_PREFIX}/include/lammps"|"${_IMPORT_PREFIX}/include"|' \
+  other-prefix/lib/cmake/LAMMPS/LAMMPS_Targets.cmake
+grep -q 'INTERFACE_INCLUDE_DIRECTORIES "${_IMPORT_PREFIX}/include"$' \
+  other-prefix/lib/cmake/LAMMPS/LAMMPS_Targets.cmake || die "could not rewrite the include folder of LAMMPS::lammps"
+cmake -S "$root" -B build-other -D LAMMPS_DIR="$work/other-prefix/lib/cmake/LAMMPS" > other.log 2>&1 \
+  || { cat other.log; die "configuring against a LAMMPS target without include/lammps failed"; }
+grep -q -- "$work/other-prefix/include/lammps" build-other/CMakeFiles/sphexloplugin.dir/flags.make \
+  || { cat build-other/CMakeFiles/sphexloplugin.dir/flags.make; die "the plugin does not get <prefix>/include/lammps"; }
+say "LAMMPS_DIR with a target naming <prefix>/include: <prefix>/include/lammps added"
 t_old=$((SECONDS - t0))
 
 # 4. the MPI and restart tests against the Open MPI LAMMPS, in the README's environment
@@ -148,6 +164,6 @@ say "pytest: MPI and restart tests with $LAMMPS_PREFIX/bin/lmp and Open MPI's mp
   || die "the MPI and restart tests failed against the Open MPI LAMMPS"
 t_pytest=$((SECONDS - t0))
 
-say "timings (s): LAMMPS $t_lammps ($(cat "$cache/last-run")), README commands $t_readme, examples $t_examples, old-version check $t_old, pytest $t_pytest, total $((SECONDS - t_start))"
+say "timings (s): LAMMPS $t_lammps ($(cat "$cache/last-run")), README commands $t_readme, examples $t_examples, version and include checks $t_old, pytest $t_pytest, total $((SECONDS - t_start))"
 say "dump comparisons:"
 sed 's/^/openmpi.sh:   /' "$work/compare.txt"
