@@ -18,9 +18,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SPHEXLO_BUILD_TESTS "Build the C++ unit tests (GoogleTest)" OFF)
+# OFF: only the Python package and material files, for use with a plugin built on its own
+# (pip install --no-build-isolation -C cmake.define.SPHEXLO_BUILD_PLUGIN=OFF, see README)
+option(SPHEXLO_BUILD_PLUGIN "Build the LAMMPS plugin" ON)
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS src/ folder to build against (headers only)")
 set(LAMMPS_DIR "" CACHE PATH "Folder with LAMMPSConfig.cmake of an installed LAMMPS")
 set(SPHEXLO_LAMMPS_SIZES "SMALLBIG" CACHE STRING "LAMMPS_SIZES of the host (SMALLBIG, BIGBIG, SMALLSMALL)")
+
+if(SKBUILD)
+  # pip install: the material files go inside the Python package, with or without the plugin
+  install(DIRECTORY potentials/ DESTINATION sphexlo/potentials FILES_MATCHING PATTERN "*.sphexlo")
+endif()
+if(NOT SPHEXLO_BUILD_PLUGIN AND NOT SPHEXLO_BUILD_TESTS)
+  return()
+endif()
 
 # ---------------------------------------------------------------------------
 # the LAMMPS-free physics core: kernels, EOS, strength, material files
@@ -42,13 +53,20 @@ if(SPHEXLO_BUILD_TESTS)
   add_subdirectory(unittest/cpp)
 endif()
 
-option(SPHEXLO_BUILD_PLUGIN "Build the LAMMPS plugin" ON)
 if(NOT SPHEXLO_BUILD_PLUGIN)
   return()
 endif()
 
 # ---------------------------------------------------------------------------
 # locate the host LAMMPS
+# The oldest LAMMPS that SPH-EXLO is built and tested against (CI: Debian 13's package of
+# the 4 Feb 2025 release, tools/build_lammps_openmpi.sh). Older releases are refused at
+# configure time rather than adapted: Debian 12's 29 Sep 2021 lacks utils::missing_cmd_args,
+# Modify::get_fix_by_style, Neighbor::add_request and the Comm::forward_comm/reverse_comm
+# overloads for pair styles, and a compatibility header for them would be code that no
+# test builds.
+set(SPHEXLO_MIN_LAMMPS 20250204)
+set(SPHEXLO_MIN_LAMMPS_STRING "4 Feb 2025")
 include(cmake/FindHostLAMMPS.cmake)
 
 add_library(sphexloplugin MODULE
@@ -62,7 +80,8 @@ add_library(sphexloplugin MODULE
   src/SPH-EXLO/sph_exlo_guards.cpp)
 target_link_libraries(sphexloplugin PRIVATE sphexlo_core sphexlo::lammps)
 target_compile_definitions(sphexloplugin PRIVATE
-  SPHEXLO_VERSION="${PROJECT_VERSION}" LAMMPS_${SPHEXLO_LAMMPS_SIZES})
+  SPHEXLO_VERSION="${PROJECT_VERSION}" SPHEXLO_LAMMPS_VERSION="${SPHEXLO_LAMMPS_VERSION}"
+  LAMMPS_${SPHEXLO_LAMMPS_SIZES})
 set_target_properties(sphexloplugin PROPERTIES PREFIX "" SUFFIX ".so" OUTPUT_NAME "sphexloplugin")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sphexloplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
@@ -72,7 +91,6 @@ if(SKBUILD)
   # pip install: the plugin sits inside the Python package, which is what the
   # lammps.plugins entry point hands to LAMMPS_PLUGIN_PATH
   install(TARGETS sphexloplugin LIBRARY DESTINATION sphexlo)
-  install(DIRECTORY potentials/ DESTINATION sphexlo/potentials FILES_MATCHING PATTERN "*.sphexlo")
 else()
   include(GNUInstallDirs)
   install(TARGETS sphexloplugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lammps/plugins)
