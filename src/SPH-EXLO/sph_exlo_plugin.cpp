@@ -20,30 +20,36 @@
 
 using namespace LAMMPS_NS;
 
-static void *pair_sph_exlo_creator(void *lmp)
+// one creator per kind of style: pair styles take the LAMMPS instance, fix and compute
+// styles also the arguments of their command
+template <class Style> static void *create_pair(void *lmp)
 {
-  return new PairSPHExlo(static_cast<LAMMPS *>(lmp));
+  return new Style(static_cast<LAMMPS *>(lmp));
+}
+template <class Style> static void *create_with_args(void *lmp, int narg, char **arg)
+{
+  return new Style(static_cast<LAMMPS *>(lmp), narg, arg);
 }
 
-static void *pair_sph_exlo_rz_creator(void *lmp)
-{
-  return new PairSPHExloRZ(static_cast<LAMMPS *>(lmp));
-}
-
-static void *fix_sph_exlo_creator(void *lmp, int narg, char **arg)
-{
-  return new FixSPHExlo(static_cast<LAMMPS *>(lmp), narg, arg);
-}
-
-static void *fix_wall_sph_exlo_creator(void *lmp, int narg, char **arg)
-{
-  return new FixWallSPHExlo(static_cast<LAMMPS *>(lmp), narg, arg);
-}
-
-static void *compute_sph_exlo_atom_creator(void *lmp, int narg, char **arg)
-{
-  return new ComputeSPHExloAtom(static_cast<LAMMPS *>(lmp), narg, arg);
-}
+namespace {
+struct StyleEntry {
+  const char *style, *name, *info;
+  void *(*pair)(void *);
+  void *(*with_args)(void *, int, char **);
+};
+const StyleEntry styles[] = {
+    {"pair", "sph/exlo", "SPH-EXLO solid-mechanics SPH pair style v" SPHEXLO_VERSION,
+     &create_pair<PairSPHExlo>, nullptr},
+    {"pair", "sph/exlo/rz",
+     "SPH-EXLO axisymmetric (r-z) solid-mechanics SPH pair style v" SPHEXLO_VERSION,
+     &create_pair<PairSPHExloRZ>, nullptr},
+    {"fix", "sph/exlo", "SPH-EXLO state and time integration fix v" SPHEXLO_VERSION, nullptr,
+     &create_with_args<FixSPHExlo>},
+    {"fix", "wall/sph/exlo", "SPH-EXLO rigid walls of reflected ghost particles v" SPHEXLO_VERSION,
+     nullptr, &create_with_args<FixWallSPHExlo>},
+    {"compute", "sph/exlo/atom", "SPH-EXLO per-atom field compute v" SPHEXLO_VERSION, nullptr,
+     &create_with_args<ComputeSPHExloAtom>}};
+}    // namespace
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
@@ -55,34 +61,14 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.version = SPHEXLO_LAMMPS_VERSION;
   plugin.author = "SPH-EXLO developers";
   plugin.handle = handle;
-
-  plugin.style = "pair";
-  plugin.name = "sph/exlo";
-  plugin.info = "SPH-EXLO solid-mechanics SPH pair style v" SPHEXLO_VERSION;
-  plugin.creator.v1 = &pair_sph_exlo_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "pair";
-  plugin.name = "sph/exlo/rz";
-  plugin.info = "SPH-EXLO axisymmetric (r-z) solid-mechanics SPH pair style v" SPHEXLO_VERSION;
-  plugin.creator.v1 = &pair_sph_exlo_rz_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "fix";
-  plugin.name = "sph/exlo";
-  plugin.info = "SPH-EXLO state and time integration fix v" SPHEXLO_VERSION;
-  plugin.creator.v2 = &fix_sph_exlo_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "fix";
-  plugin.name = "wall/sph/exlo";
-  plugin.info = "SPH-EXLO rigid walls of reflected ghost particles v" SPHEXLO_VERSION;
-  plugin.creator.v2 = &fix_wall_sph_exlo_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "compute";
-  plugin.name = "sph/exlo/atom";
-  plugin.info = "SPH-EXLO per-atom field compute v" SPHEXLO_VERSION;
-  plugin.creator.v2 = &compute_sph_exlo_atom_creator;
-  (*register_plugin)(&plugin, lmp);
+  for (const auto &entry : styles) {
+    plugin.style = entry.style;
+    plugin.name = entry.name;
+    plugin.info = entry.info;
+    if (entry.pair)
+      plugin.creator.v1 = entry.pair;
+    else
+      plugin.creator.v2 = entry.with_args;
+    (*register_plugin)(&plugin, lmp);
+  }
 }
