@@ -66,7 +66,8 @@ def toctree_pages(index_html):
 def plugin_styles():
     """(style, name) of every style that the plugin registers, e.g. ("pair", "sph/exlo")."""
     text = read(PLUGIN)
-    styles = re.findall(r'plugin\.style\s*=\s*"(\w+)";\s*plugin\.name\s*=\s*"([^"]+)";', text)
+    # the rows of the style table: {"pair", "sph/exlo", "info ...", ...}
+    styles = re.findall(r'\{\s*"(pair|fix|compute)",\s*"([^"]+)",', text)
     assert styles, f"no style registrations found in {PLUGIN}"
     return styles
 
