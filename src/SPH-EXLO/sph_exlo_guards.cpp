@@ -1,7 +1,9 @@
 /* ----------------------------------------------------------------------
-   SPH-EXLO: solid-mechanics SPH for extreme deformation, a LAMMPS plugin package.
-   This software is distributed under the GNU General Public License.
+   SPH-EXLO: run guards of fix sph/exlo
 ------------------------------------------------------------------------- */
+
+// Each guard turns an input or a run that would end with rc 0 and a wrong answer into a
+// LAMMPS error (or a warning) naming the command, the atom, the step and the value.
 
 #include "sph_exlo_guards.h"
 

@@ -56,8 +56,10 @@ namespace {
     Material mat;
     int first_line = 0;
     bool has_density = false;
-    std::vector<std::string> eos_words, strength_words, failure_words;
-    int eos_line = 0, strength_line = 0, failure_line = 0;
+    struct ModelLine {
+      std::vector<std::string> words;    // style and parameters of the model line
+      int line = 0;
+    } eos, strength, failure;
     int seen[NUM_BLOCK_KEYWORDS] = {};    // line of each block keyword, 0 = not yet given
   };
 
@@ -135,17 +137,17 @@ namespace {
     };
     if (p.mat.units.empty()) throw MaterialError(at(p.first_line)() + "missing 'units' line");
     if (!p.has_density) throw MaterialError(at(p.first_line)() + "missing 'density' line");
-    if (p.eos_words.empty()) throw MaterialError(at(p.first_line)() + "missing 'eos' line");
+    if (p.eos.words.empty()) throw MaterialError(at(p.first_line)() + "missing 'eos' line");
     const double rho0 = p.mat.rho0;
-    p.mat.eos = build<EquationOfState>(p.eos_words, "eos", at(p.eos_line),
+    p.mat.eos = build<EquationOfState>(p.eos.words, "eos", at(p.eos.line),
                                        [rho0](const std::string &style, ParamList &params) {
                                          return make_eos(style, rho0, params);
                                        });
     p.mat.strength =
-        build<StrengthModel>(p.strength_words, "strength", at(p.strength_line), make_strength);
+        build<StrengthModel>(p.strength.words, "strength", at(p.strength.line), make_strength);
     p.mat.failure =
-        build<FailureModel>(p.failure_words, "failure", at(p.failure_line), make_failure);
-    check_reference_state(p.mat, at(p.eos_line), at(p.strength_line));
+        build<FailureModel>(p.failure.words, "failure", at(p.failure.line), make_failure);
+    check_reference_state(p.mat, at(p.eos.line), at(p.strength.line));
 
     // a yield stress of the order of the shear modulus is no metal, ceramic or polymer
     // (Y/G is 1e-3 to 1e-2 for metals; the theoretical shear strength is about G/10): a
@@ -153,7 +155,7 @@ namespace {
     const StrengthModel &strength = *p.mat.strength;
     const double yield = strength.flow_stress(PlasticState());
     if (strength.has_deviator() && std::isfinite(yield) && yield > strength.shear_modulus())
-      p.mat.warnings.push_back(at(p.strength_line)() + "strength " + strength.style() +
+      p.mat.warnings.push_back(at(p.strength.line)() + "strength " + strength.style() +
                                ": yield stress " + format_number(yield) +
                                " is above the shear modulus " +
                                format_number(strength.shear_modulus()) +
@@ -222,19 +224,12 @@ std::vector<Material> parse_material_text(const std::string &text, const std::st
       pending.mat.rho0 = parse_number(words[1], inmat() + "density");
       require_positive(pending.mat.rho0, inmat() + "density");
       pending.has_density = true;
-    } else if (key == "eos") {
-      if (words.size() < 2) throw MaterialError(inmat() + "expected 'eos STYLE key value ...'");
-      pending.eos_words.assign(words.begin() + 1, words.end());
-      pending.eos_line = lineno;
-    } else if (key == "strength") {
+    } else if (key == "eos" || key == "strength" || key == "failure") {
       if (words.size() < 2)
-        throw MaterialError(inmat() + "expected 'strength STYLE key value ...'");
-      pending.strength_words.assign(words.begin() + 1, words.end());
-      pending.strength_line = lineno;
-    } else if (key == "failure") {
-      if (words.size() < 2) throw MaterialError(inmat() + "expected 'failure STYLE key value ...'");
-      pending.failure_words.assign(words.begin() + 1, words.end());
-      pending.failure_line = lineno;
+        throw MaterialError(inmat() + "expected '" + key + " STYLE key value ...'");
+      auto &model = key == "eos" ? pending.eos : key == "strength" ? pending.strength : pending.failure;
+      model.words.assign(words.begin() + 1, words.end());
+      model.line = lineno;
     } else if (key == "material") {
       throw MaterialError(inmat() + "missing 'end' before the next 'material'");
     } else {

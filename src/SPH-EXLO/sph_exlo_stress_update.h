@@ -1,20 +1,20 @@
 /* -*- c++ -*- ----------------------------------------------------------
    SPH-EXLO: the stress update of one particle
+
+   Everything that turns a particle's density, energy and velocity gradient into its
+   stress, on one row of the per-atom state (sph_exlo_state.h), for the material of the
+   particle: the EOS with the damage pressure clip, the Jaumann-rate Hooke law, the
+   return map of the strength model (perfect plasticity, Johnson-Cook) and failure.
+   fix sph/exlo calls it at the predictor and the corrector of its integrator and
+   nowhere else; the pair style and compute sph/exlo/atom read what it stored.
 ------------------------------------------------------------------------- */
 
 #ifndef SPH_EXLO_STRESS_UPDATE_H
 #define SPH_EXLO_STRESS_UPDATE_H
 
-#include "sph_exlo_material.h"
+#include "sph_exlo_material.h"    // Material: EOS, strength and failure of a particle
 
 namespace SPHExlo_NS {
-
-// Everything that turns a particle's density, energy and velocity gradient into its
-// stress, on one row of the per-atom state (sph_exlo_state.h), for the material of the
-// particle: the EOS with the damage pressure clip, the Jaumann-rate Hooke law, the
-// return map of the strength model (perfect plasticity, Johnson-Cook) and failure.
-// fix sph/exlo calls it at the predictor and the corrector of its integrator and
-// nowhere else; the pair style and compute sph/exlo/atom read what it stored.
 namespace StressUpdate {
 
   // pressure and sound speed at the stored density and energy; failed material
