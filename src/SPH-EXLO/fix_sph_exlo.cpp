@@ -37,6 +37,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -168,7 +169,7 @@ void FixSPHExlo::init()
                    mat.name, t, mat.eos->uses_energy() ? "eos" : "strength",
                    mat.eos->uses_energy() ? mat.eos->style() : mat.strength->style());
     }
-  guards->init(cfl > 0.0);
+  guards->init();
   find_state_properties();
   initialize_new_atoms();
 }
@@ -177,7 +178,7 @@ void FixSPHExlo::init()
 
 void FixSPHExlo::find_state_properties()
 {
-  for (int k = 0; k < 10; k++) {
+  for (std::size_t k = 0; k < std::size(STATE_PROPERTY_NAMES); k++) {
     int flag = 0, cols = 0;
     const int index = atom->find_custom(STATE_PROPERTY_NAMES[k], flag, cols);
     if (index >= 0 && (flag != 1 || cols != 0))
@@ -203,7 +204,7 @@ void FixSPHExlo::initialize_new_atoms()
     for (int k = 0; k < 6; k++) state[i][State::S + k] = 0.0;
     state[i][State::EPSP] = 0.0;
     // values given through fix property/atom d_sph_rho ... (a density of 0 is unset)
-    for (int k = 0; k < 10; k++) {
+    for (std::size_t k = 0; k < std::size(STATE_PROPERTY_NAMES); k++) {
       if (property_index[k] < 0) continue;
       const double value = atom->dvector[property_index[k]][i];
       if (STATE_PROPERTY_COLUMNS[k] != State::RHO || value > 0.0)
@@ -315,6 +316,7 @@ void FixSPHExlo::setup(int /*vflag*/)
     utils::logmesg(lmp, "fix sph/exlo: adaptive time step, cfl {} initial dt {:.6g} dtmin {:.6g}\n",
                    cfl, update->dt, dtmin);
   }
+  guards->start_run(compute_vector(2));
   if (cfl == 0.0) {
     tagint tag_limit;
     double c_limit, v_limit;
@@ -323,7 +325,6 @@ void FixSPHExlo::setup(int /*vflag*/)
   }
   if (!masses_checked) guards->check_masses(*materials, rates->nearest);
   masses_checked = true;
-  guards->start_run(compute_vector(2));
 }
 
 /* ----------------------------------------------------------------------
@@ -760,7 +761,7 @@ void *FixSPHExlo::extract(const char *name, int &dim)
 
 void FixSPHExlo::post_run()
 {
-  for (int k = 0; k < 10; k++) {
+  for (std::size_t k = 0; k < std::size(STATE_PROPERTY_NAMES); k++) {
     if (property_index[k] < 0) continue;
     double *values = atom->dvector[property_index[k]];
     for (int i = 0; i < atom->nlocal; i++)
@@ -777,13 +778,13 @@ void FixSPHExlo::post_run()
 void FixSPHExlo::write_data_header(FILE * /*fp*/, int /*mth*/)
 {
   int missing = 0;
-  for (int k = 0; k < 10; k++)
+  for (std::size_t k = 0; k < std::size(STATE_PROPERTY_NAMES); k++)
     if (property_index[k] < 0) missing++;
   if (missing)
     error->warning(FLERR,
-                   "fix sph/exlo: write_data does not write the SPH state ({} of the 10 "
+                   "fix sph/exlo: write_data does not write the SPH state ({} of the {} "
                    "properties d_sph_rho d_sph_e d_sph_sxx ... d_sph_damage are not defined with "
                    "fix property/atom); a run read from the data file starts from the "
                    "reference state of the materials",
-                   missing);
+                   missing, std::size(STATE_PROPERTY_NAMES));
 }

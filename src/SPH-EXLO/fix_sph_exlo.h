@@ -65,7 +65,7 @@ class FixSPHExlo : public Fix {
   bool masses_checked = false;    // at the first set-up of this fix
   // index of the custom per-atom properties d_sph_rho ... (fix property/atom) that
   // give new atoms their initial state and keep it across write_data, -1 if absent
-  int property_index[10];
+  int property_index[10];    // one per entry of STATE_PROPERTY_NAMES
   void find_state_properties();
 
   double cfl;             // Courant factor, 0 = fixed time step

@@ -120,11 +120,14 @@ void FixWallSPHExlo::check_placement()
   double **x = atom->x;
   const int *mask = atom->mask;
   const double shift = velocity * (current_time() - start_time);
+  int dim = 0;
+  const auto *materials =
+      static_cast<const MaterialTable *>(force->pair->extract("sph/exlo:materials", dim));
   for (const auto &w : walls) {
     const double plane = w.origin + shift;
     for (int i = 0; i < atom->nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
-      const double dp = particle_spacing(i);
+      const double dp = particle_spacing(i, materials->of_type(atom->type[i]).rho0);
       const double d = w.side * (x[i][w.axis] - plane);
       if (d < 0.25 * dp)
         error->one(FLERR,
@@ -138,12 +141,8 @@ void FixWallSPHExlo::check_placement()
 }
 
 // (m / rho0)^(1/d), with the ring mass m = 2 pi r rho0 A in axisymmetry
-double FixWallSPHExlo::particle_spacing(int i) const
+double FixWallSPHExlo::particle_spacing(int i, double rho0) const
 {
-  int dim = 0;
-  const auto *materials =
-      static_cast<const MaterialTable *>(force->pair->extract("sph/exlo:materials", dim));
-  const double rho0 = materials->of_type(atom->type[i]).rho0;
   const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
   if (utils::strmatch(force->pair_style, "^sph/exlo/rz"))
     return std::sqrt(m / (2.0 * M_PI * atom->x[i][0] * rho0));

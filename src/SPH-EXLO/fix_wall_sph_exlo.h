@@ -53,7 +53,7 @@ class FixWallSPHExlo : public Fix, public SPHExlo_NS::MirrorSource {
   double current_time() const;
   void check_crossing(bool reflect);
   void check_placement();
-  double particle_spacing(int i) const;
+  double particle_spacing(int i, double rho0) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -537,13 +537,9 @@ void PairSPHExlo::start_sums(int i)
 {
   const double *s = state[i];
   if (density_summation) {
-    double row[State::NCOLUMNS];
-    for (int k = 0; k < State::NCOLUMNS; k++) row[k] = s[k];
-    row[State::RHO] = rho_sum[i];
-    StressUpdate::equation_of_state(material(atom->type[i]), row);
     density[i] = rho_sum[i];
-    pressure[i] = row[State::PRESSURE];
-    csound[i] = row[State::SOUND_SPEED];
+    StressUpdate::pressure_and_sound_speed(material(atom->type[i]), rho_sum[i], s[State::ENERGY],
+                                           s[State::DAMAGE] != 0.0, pressure[i], csound[i]);
   } else {
     density[i] = s[State::RHO];
     pressure[i] = s[State::PRESSURE];
@@ -868,8 +864,9 @@ void PairSPHExlo::check_positions()
       const int j = firstneigh[i][jj] & NEIGHMASK;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
-      nearest[i] = std::fmin(nearest[i], std::sqrt(rsq));
-      nearest[j] = std::fmin(nearest[j], std::sqrt(rsq));
+      const double r = std::sqrt(rsq);
+      nearest[i] = std::fmin(nearest[i], r);
+      nearest[j] = std::fmin(nearest[j], r);
       if (first && rsq <= tiny_sq)
         error->one(FLERR,
                    "pair_style {}: atoms {} and {} are at the same position ({:.6g}, {:.6g}, "

@@ -66,7 +66,7 @@ int SPHExloGuards::settings(int narg, char **arg, int iarg)
 
 /* ---------------------------------------------------------------------- */
 
-void SPHExloGuards::init(bool adaptive)
+void SPHExloGuards::init()
 {
   // fix deform moves the atoms and the box without the velocity gradient that drives
   // density and stress: the state would stay that of the undeformed body
@@ -76,7 +76,6 @@ void SPHExloGuards::init(bool adaptive)
                "density and stress, which would stay those of the undeformed body; it is not "
                "supported with {}",
                cmd, ifix->id, ifix->style, cmd);
-  if (!adaptive) cfl_warned = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -133,6 +132,7 @@ void SPHExloGuards::check_masses(const MaterialTable &materials, const double *n
 void SPHExloGuards::start_run(double total_energy)
 {
   energy_start = total_energy;
+  cfl_warned = false;    // the time-step warning comes once per run
 }
 
 /* ----------------------------------------------------------------------

@@ -25,7 +25,7 @@ class SPHExloGuards : protected Pointers {
   // cfl_limit C [error|warn] and energy_check tol [every N] at arg[iarg]; returns the
   // index of the next keyword, or iarg if arg[iarg] is none of them
   int settings(int narg, char **arg, int iarg);
-  void init(bool adaptive);
+  void init();
   // masses against rho0 dx^d, with dx the distance of each local atom to its nearest
   // neighbour (ParticleRates::nearest of a set-up evaluation)
   void check_masses(const SPHExlo_NS::MaterialTable &materials, const double *nearest);

@@ -24,14 +24,18 @@ namespace StressUpdate {
     }
   }    // namespace
 
+  void pressure_and_sound_speed(const Material &mat, double rho, double e, bool failed,
+                                double &p, double &c)
+  {
+    p = mat.eos->pressure(rho, e);
+    if (failed && p < 0.0) p = 0.0;
+    c = std::sqrt(mat.eos->sound_speed_sq(rho, e));
+  }
+
   void equation_of_state(const Material &mat, double *s)
   {
-    const double rho = s[State::RHO];
-    const double e = s[State::ENERGY];
-    double p = mat.eos->pressure(rho, e);
-    if (s[State::DAMAGE] != 0.0 && p < 0.0) p = 0.0;
-    s[State::PRESSURE] = p;
-    s[State::SOUND_SPEED] = std::sqrt(mat.eos->sound_speed_sq(rho, e));
+    pressure_and_sound_speed(mat, s[State::RHO], s[State::ENERGY], s[State::DAMAGE] != 0.0,
+                             s[State::PRESSURE], s[State::SOUND_SPEED]);
   }
 
   void deviator_rate(const Material &mat, const double *s, const double *L, double *dS)

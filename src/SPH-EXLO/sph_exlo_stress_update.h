@@ -17,8 +17,12 @@
 namespace SPHExlo_NS {
 namespace StressUpdate {
 
-  // pressure and sound speed at the stored density and energy; failed material
-  // carries no tension
+  // pressure and sound speed of the material at density rho and energy e; failed
+  // material carries no tension
+  void pressure_and_sound_speed(const Material &mat, double rho, double e, bool failed,
+                                double &p, double &c);
+
+  // the same at the stored density and energy, stored in the row
   void equation_of_state(const Material &mat, double *s);
 
   // deviatoric stress rate of the Jaumann-rate Hooke law at the stored deviator for the
