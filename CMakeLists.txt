@@ -21,6 +21,12 @@ option(SPHEXLO_BUILD_TESTS "Build the C++ unit tests (GoogleTest)" OFF)
 # OFF: only the Python package and material files, for use with a plugin built on its own
 # (pip install --no-build-isolation -C cmake.define.SPHEXLO_BUILD_PLUGIN=OFF, see README)
 option(SPHEXLO_BUILD_PLUGIN "Build the LAMMPS plugin" ON)
+# the pair loop is written for the vector units; the default build is portable (the
+# baseline instruction set of the compiler's target, SSE2 on x86-64), this one is for
+# the build host only (-march=native: AVX2 and FMA where the CPU has them)
+option(SPHEXLO_HOST_ARCH "Build the plugin for the instruction set of this machine (-march=native)" OFF)
+# threads of the pair loop within a rank (package omp N), with the OpenMP runtime
+option(SPHEXLO_OPENMP "Build the pair loop with OpenMP threads" ON)
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS src/ folder to build against (headers only)")
 set(LAMMPS_DIR "" CACHE PATH "Folder with LAMMPSConfig.cmake of an installed LAMMPS")
 set(SPHEXLO_LAMMPS_SIZES "SMALLBIG" CACHE STRING "LAMMPS_SIZES of the host (SMALLBIG, BIGBIG, SMALLSMALL)")
@@ -85,6 +91,24 @@ target_compile_definitions(sphexloplugin PRIVATE
 set_target_properties(sphexloplugin PROPERTIES PREFIX "" SUFFIX ".so" OUTPUT_NAME "sphexloplugin")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sphexloplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+endif()
+# the vector loop over neighbours evaluates every branch of the pair equations and
+# selects: the compiler may do so only for math functions that do not set errno and
+# floating-point operations that are not assumed to trap (neither changes a result)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(sphexloplugin PRIVATE -fno-math-errno -fno-trapping-math)
+endif()
+# the vector loops need only the simd directive, the threads the OpenMP runtime
+if(SPHEXLO_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+endif()
+if(SPHEXLO_OPENMP AND OpenMP_CXX_FOUND)
+  target_link_libraries(sphexloplugin PRIVATE OpenMP::OpenMP_CXX)
+elseif(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(sphexloplugin PRIVATE -fopenmp-simd)
+endif()
+if(SPHEXLO_HOST_ARCH)
+  target_compile_options(sphexloplugin PRIVATE -march=native)
 endif()
 
 if(SKBUILD)

@@ -2,6 +2,7 @@
 
     python bench/regression_dumps.py OLD.so NEW.so [--ranks 1 2] [--cases taylor-3d ...]
                                      [--vars viscosity=monaghan ...]
+                                     [--old-vars NAME=VALUE ...] [--new-vars NAME=VALUE ...]
 
 Runs every example scene with each plugin (the LAMMPS executable of the lammps wheel with
 `plugin load`, so the installed plugin is not picked up), writes the final state of every
@@ -9,7 +10,9 @@ atom (position, velocity and the nine public columns of fix sph/exlo) sorted by 
 and reports for each scene and rank count whether the two are bitwise identical, and
 otherwise the largest difference relative to the largest magnitude of that column. A
 refactoring that changes no result shows 0; one that had to change the order of a
-floating-point sum shows round-off grown over the run.
+floating-point sum shows round-off grown over the run. --old-vars and --new-vars set
+variables of one side only: one build with two settings, e.g. the vector pair loop
+against the scalar reference (NEW.so NEW.so --old-vars "pair_options=loop scalar").
 """
 
 import argparse
@@ -64,15 +67,20 @@ def main():
     parser.add_argument("--vars", nargs="+", default=[], metavar="NAME=VALUE",
                         help="index variables for every scene, e.g. viscosity=monaghan to "
                              "compare the Monaghan path of two builds")
+    parser.add_argument("--old-vars", nargs="+", default=[], metavar="NAME=VALUE",
+                        help="variables of the OLD runs only (after --vars)")
+    parser.add_argument("--new-vars", nargs="+", default=[], metavar="NAME=VALUE",
+                        help="variables of the NEW runs only (after --vars)")
     args = parser.parse_args()
     extra = dict(assignment.split("=", 1) for assignment in args.vars)
+    side_vars = [dict(extra, **dict(a.split("=", 1) for a in side)) for side in (args.old_vars, args.new_vars)]
     worst = 0.0
     for case in args.cases:
         for ranks in args.ranks:
             data = []
-            for plugin in (args.old, args.new):
+            for plugin, variables in zip((args.old, args.new), side_vars):
                 with tempfile.TemporaryDirectory() as workdir:
-                    data.append(run(os.path.abspath(plugin), case, ranks, workdir, extra))
+                    data.append(run(os.path.abspath(plugin), case, ranks, workdir, variables))
             a, b = data
             if a.shape != b.shape or not np.array_equal(a[:, 0], b[:, 0]):
                 print(f"{case:20s} np={ranks}  DIFFERENT ATOMS ({a.shape} vs {b.shape})")

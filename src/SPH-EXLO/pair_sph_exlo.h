@@ -17,7 +17,9 @@ PairStyle(sph/exlo,PairSPHExlo);
 #include "sph_exlo_interface.h"
 #include "sph_exlo_kernel.h"
 #include "sph_exlo_mirror.h"
+#include "sph_exlo_pair_block.h"
 #include "sph_exlo_pair_interaction.h"
+#include "sph_exlo_pair_pack.h"
 #include "sph_exlo_viscosity.h"
 
 #include <memory>
@@ -95,6 +97,16 @@ class PairSPHExlo : public Pair {
   double *support_count;     // interactions within the kernel support per atom
   double *style_sum = nullptr;    // a per-atom sum of a derived style, summed over ranks
 
+  // the pair loop: vector (packed records and blocks of neighbours, on the threads of the
+  // rank, comm->nthreads as package omp sets it) or the scalar reference (one thread)
+  int vector_loop;
+  SPHExlo_NS::PairSumLayout sum_layout;
+  SPHExlo_NS::RecordArray pair_pack;                 // per atom: what the loop reads
+  SPHExlo_NS::PairAccumulators accumulators;         // per thread and atom: what it sums
+  std::vector<SPHExlo_NS::NeighbourBlock> blocks;    // one per thread
+  int loop_threads() const;
+  bool per_pair_tally() const;
+
   std::unique_ptr<SPHExloContact> contact;    // nullptr without the contact keyword
   const int *same_body;      // with contact: per local atom, neighbours of its own body
 
@@ -110,6 +122,15 @@ class PairSPHExlo : public Pair {
   template <bool SPLIT> SPHExlo_NS::PairSide side(int i) const;
   template <SPHExlo_NS::KernelType K> void dispatch_pairs(int flags);
   template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void real_pairs(const Viscosity &);
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void scalar_pairs(const Viscosity &);
+  template <int TERMS, bool GRADIENT> void pack_atoms(int first, int last);
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>
+  void vector_pairs(const Viscosity &, int first, int last, SPHExlo_NS::RecordArray &sums,
+                    SPHExlo_NS::NeighbourBlock &block);
+  template <int TERMS, class Record>
+  void gather_neighbours(int i, const int *jlist, int first, int last, double cutoff_sq,
+                         SPHExlo_NS::NeighbourBlock &block, const SPHExlo_NS::RecordArray &sums) const;
+  void reduce_sums(int nthreads, int first, int last);
   template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void mirror_pairs(const Viscosity &);
   double viscous_signal_of(double c, double mu) const;
   void sum_density();

@@ -72,22 +72,26 @@ struct Kernel {
   //   Wendland C4   t^6 (35/12 q^2 + 3 q + 1)
   template <KernelType K> inline double w_as(double r) const
   {
+    // every branch is evaluated and the result selected, so that a vector loop over
+    // pairs needs no jump (the divisions cannot trap: q > 0 where they are used)
     const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
+    double value;
     if constexpr (K == KernelType::CUBIC_SPLINE) {
-      if (q < 1.0) return norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+      const double inner = norm * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
       const double t = 2.0 - q;
-      return norm * 0.25 * t * t * t;
+      const double outer = norm * 0.25 * t * t * t;
+      value = q < 1.0 ? inner : outer;
     } else if constexpr (K == KernelType::WENDLAND_C2) {
       const double t = 1.0 - 0.5 * q;
       const double t2 = t * t;
-      return norm * t2 * t2 * (2.0 * q + 1.0);
+      value = norm * t2 * t2 * (2.0 * q + 1.0);
     } else {
       static_assert(K == KernelType::WENDLAND_C4, "w_as: no formula for this kernel type");
       const double t = 1.0 - 0.5 * q;
       const double t2 = t * t;
-      return norm * t2 * t2 * t2 * ((35.0 / 12.0) * q * q + 3.0 * q + 1.0);
+      value = norm * t2 * t2 * t2 * ((35.0 / 12.0) * q * q + 3.0 * q + 1.0);
     }
+    return q >= 2.0 ? 0.0 : value;
   }
 
   // (1/q) dW/dq in units of norm / h^2:
@@ -97,21 +101,23 @@ struct Kernel {
   template <KernelType K> inline double dw_over_r_as(double r) const
   {
     const double q = r * inv_h;
-    if (q >= 2.0) return 0.0;
     const double c = norm * inv_h * inv_h;
+    double value;
     if constexpr (K == KernelType::CUBIC_SPLINE) {
-      if (q < 1.0) return c * (-3.0 + 2.25 * q);
+      const double inner = c * (-3.0 + 2.25 * q);
       const double t = 2.0 - q;
-      return -c * 0.75 * t * t / q;
+      const double outer = -c * 0.75 * t * t / q;
+      value = q < 1.0 ? inner : outer;
     } else if constexpr (K == KernelType::WENDLAND_C2) {
       const double t = 1.0 - 0.5 * q;
-      return -c * 5.0 * t * t * t;
+      value = -c * 5.0 * t * t * t;
     } else {
       static_assert(K == KernelType::WENDLAND_C4, "dw_over_r_as: no formula for this kernel type");
       const double t = 1.0 - 0.5 * q;
       const double t2 = t * t;
-      return -c * (14.0 / 3.0) * t2 * t2 * t * (1.0 + 2.5 * q);
+      value = -c * (14.0 / 3.0) * t2 * t2 * t * (1.0 + 2.5 * q);
     }
+    return q >= 2.0 ? 0.0 : value;
   }
 };
 

@@ -99,9 +99,12 @@ template <class List> inline NeighbourArrays neighbour_arrays(const List *list)
 
 // sign: sign of the mass of an image across the axis (rz), 1 otherwise; art_scale:
 // 1/W(dp) of the type pair and art_power the exponent n of the artificial stress
-template <class Geometry, int TERMS, class Viscosity, KernelType K>
-inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, const PairSide &a,
-                             const PairSide &b, const double *del, double rsq, double sign,
+// Sides and del are PairSide and const double * in the scalar loops, column views of a
+// neighbour block in the vector loop (sph_exlo_pair_block.h)
+template <class Geometry, int TERMS, class Viscosity, KernelType K, class SideA, class SideB,
+          class Vector>
+inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, const SideA &a,
+                             const SideB &b, const Vector &del, double rsq, double sign,
                              double art_scale, int art_power, PairRates &r)
 {
   using T = TermSet<TERMS>;
@@ -175,7 +178,8 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
       const double f = kern.w_as<K>(dist) * art_scale;
       double fn = f;
       for (int k = 1; k < art_power; k++) fn *= f;
-      const double *Ra = a.R, *Rb = b.R;
+      const auto &Ra = a.R;
+      const auto &Rb = b.R;
       const double txx = (Ra[XX] + Rb[XX]) * fn, tyy = (Ra[YY] + Rb[YY]) * fn;
       const double tzz = (Ra[ZZ] + Rb[ZZ]) * fn, txy = (Ra[XY] + Rb[XY]) * fn;
       const double txz = (Ra[XZ] + Rb[XZ]) * fn, tyz = (Ra[YZ] + Rb[YZ]) * fn;

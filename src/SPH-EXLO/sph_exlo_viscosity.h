@@ -61,13 +61,16 @@ struct MonaghanViscosity {
   }
 
   // compression is -mu >= 0 for an approaching pair and 0 otherwise
-  template <int DIM>
-  inline double pi(const PairSide &a, const PairSide &b, const double * /*del*/, double vdotr,
+  template <int DIM, class SideA, class SideB, class Vector>
+  inline double pi(const SideA &a, const SideB &b, const Vector & /*del*/, double vdotr,
                    double rsq, double &compression) const
   {
-    compression = 0.0;
-    if (vdotr >= 0.0) return 0.0;
-    return pi_of(vdotr, rsq, a.c + b.c, a.d + b.d, compression);
+    // evaluated for every pair and selected, so that a vector loop needs no jump
+    double mu;
+    const double value = pi_of(vdotr, rsq, a.c + b.c, a.d + b.d, mu);
+    const bool approaching = vdotr < 0.0;
+    compression = approaching ? mu : 0.0;
+    return approaching ? value : 0.0;
   }
 
   // 1.2 (alpha c + beta mu_max) where the particle is compressed (Monaghan 1992)
@@ -106,7 +109,8 @@ struct LimitedViscosity {
   LimitedViscosity(double a, double b, double eta2, double hh) : base(a, b, eta2, hh) {}
 
   // del.L.del over the first DIM components, L row-major 3x3 (L_kl = dv_k/dx_l)
-  template <int DIM> static inline double projection(const double *L, const double *del)
+  template <int DIM, class Matrix, class Vector>
+  static inline double projection(const Matrix &L, const Vector &del)
   {
     double sum = 0.0;
     for (int k = 0; k < DIM; k++)
@@ -118,21 +122,22 @@ struct LimitedViscosity {
   {
     // 4 q/(1+q)^2 with q = ga/gb, written without the division: 4 ga gb / (ga + gb)^2
     const double prod = ga * gb;
-    if (prod <= 0.0) return 0.0;
     const double sum = ga + gb;
-    return 4.0 * prod / (sum * sum);
+    const double phi = 4.0 * prod / (sum * sum);    // selected only where sum != 0
+    return prod <= 0.0 ? 0.0 : phi;
   }
 
-  template <int DIM>
-  inline double pi(const PairSide &a, const PairSide &b, const double *del, double vdotr,
+  template <int DIM, class SideA, class SideB, class Vector>
+  inline double pi(const SideA &a, const SideB &b, const Vector &del, double vdotr,
                    double rsq, double &compression) const
   {
-    compression = 0.0;
-    if (vdotr >= 0.0) return 0.0;
     const double ga = projection<DIM>(a.L, del), gb = projection<DIM>(b.L, del);
     const double reconstructed = vdotr - 0.5 * van_leer(ga, gb) * (ga + gb);
-    if (reconstructed >= 0.0) return 0.0;
-    return base.pi_of(reconstructed, rsq, a.c + b.c, a.d + b.d, compression);
+    double mu;
+    const double value = base.pi_of(reconstructed, rsq, a.c + b.c, a.d + b.d, mu);
+    const bool acts = vdotr < 0.0 && reconstructed < 0.0;
+    compression = acts ? mu : 0.0;
+    return acts ? value : 0.0;
   }
 
   // the linear term acts as a viscosity nu of order alpha c h / 10 (its continuum limit for
@@ -169,7 +174,7 @@ struct BalsaraViscosity {
   BalsaraViscosity() = default;
   BalsaraViscosity(double a, double b, double eta2, double hh) : base(a, b, eta2, hh) {}
 
-  template <int DIM> static inline double factor(const double *L, double c, double h)
+  template <int DIM, class Matrix> static inline double factor(const Matrix &L, double c, double h)
   {
     double div = 0.0;
     for (int k = 0; k < DIM; k++) div += L[4 * k];
@@ -185,16 +190,16 @@ struct BalsaraViscosity {
     return denom > 0.0 ? adiv / denom : 0.0;
   }
 
-  template <int DIM>
-  inline double pi(const PairSide &a, const PairSide &b, const double * /*del*/, double vdotr,
+  template <int DIM, class SideA, class SideB, class Vector>
+  inline double pi(const SideA &a, const SideB &b, const Vector & /*del*/, double vdotr,
                    double rsq, double &compression) const
   {
-    compression = 0.0;
-    if (vdotr >= 0.0) return 0.0;
     const double f = 0.5 * (factor<DIM>(a.L, a.c, base.h) + factor<DIM>(b.L, b.c, base.h));
-    const double pi = f * base.pi_of(vdotr, rsq, a.c + b.c, a.d + b.d, compression);
-    compression *= f;    // the compression the scaled term acts with
-    return pi;
+    double mu;
+    const double pi = f * base.pi_of(vdotr, rsq, a.c + b.c, a.d + b.d, mu);
+    const bool approaching = vdotr < 0.0;
+    compression = approaching ? mu * f : 0.0;    // the compression the scaled term acts with
+    return approaching ? pi : 0.0;
   }
 
   // as the limited model: the compression speed of the quadratic term

@@ -1,0 +1,135 @@
+"""Throughput of the pair loop variants beside MACHDYN's smd/ulsph, side by side in one run.
+
+    python bench/throughput.py [--refine 2 4] [--steps 200] [--repeat 3]
+        [--portable PLUGIN.so] [--host PLUGIN.so] [--threads 2] [--vars NAME=VALUE ...]
+        [--out bench/results]
+
+Runs the first --steps steps of the 3-D Taylor impact (examples/taylor-3d) at each
+--refine, one rank, with
+
+* smd/ulsph: MACHDYN (in.taylor3d.machdyn, method ulsph), its wall the mirror bar;
+* sph/exlo scalar: the portable build with `pair_style ... loop scalar` (the reference);
+* sph/exlo vector: the portable build, default vector loop;
+* sph/exlo vector (host): the build of --host (cmake -D SPHEXLO_HOST_ARCH=ON);
+* sph/exlo vector, N threads: the portable build with `-pk omp N` (--threads N).
+
+The variants run in turn, A B C ... A B C ..., --repeat times, so that a change of the
+load affects all alike; the medians are reported. The rate is particle-steps per second
+of the time-step loop (wall time), with each code's own simulated particles (smd/ulsph
+simulates the mirror bar too), as in speed_accuracy.py. The machine load before each run
+is recorded: a timing benchmark is meaningful only on an otherwise idle machine.
+
+Writes throughput.md and throughput.json into --out.
+"""
+
+import argparse
+import json
+import os
+import statistics
+import tempfile
+
+from sphexlo.launch import loop_time, run_lmp, section_time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+EXAMPLE = os.path.join(HERE, "..", "examples", "taylor-3d")
+
+
+def variants(args):
+    """(label, input, variables, plugin, extra LAMMPS arguments) of every variant."""
+    own = dict(a.split("=", 1) for a in args.vars)
+    exlo = os.path.join(EXAMPLE, "in.taylor3d")
+    out = [("smd/ulsph", os.path.join(EXAMPLE, "in.taylor3d.machdyn"), {"method": "ulsph"}, None, ()),
+           ("sph/exlo scalar", exlo, dict(own, pair_options="loop scalar"), args.portable, ()),
+           ("sph/exlo vector", exlo, dict(own), args.portable, ())]
+    if args.host:
+        out.append(("sph/exlo vector (host)", exlo, dict(own), args.host, ()))
+    if args.threads > 1:
+        out.append((f"sph/exlo vector, {args.threads} threads", exlo, dict(own), args.portable,
+                    ("-pk", "omp", str(args.threads))))
+    return out
+
+
+def run_once(variant, refine, steps, workdir):
+    label, example, variables, plugin, extra = variant
+    v = dict(variables, refine=refine, nsteps=steps)
+    if "machdyn" not in example:
+        v["dumpfile"] = os.path.join(workdir, "dump.throughput")
+    load = os.getloadavg()[0]
+    result = run_lmp(example, v, plugin=plugin, args=extra, measure=True)
+    seconds, nsteps, natoms = loop_time(result.output)
+    return {"label": label, "refine": refine, "atoms": natoms, "steps": nsteps, "loop_s": seconds,
+            "rate": natoms * nsteps / seconds, "pair_s": section_time(result.output, "Pair"),
+            "peak_mb": result.peak_mb, "load": load}
+
+
+def summary(runs, labels, refine):
+    """Medians per variant at one resolution."""
+    rows = []
+    for label in labels:
+        own = [r for r in runs if r["label"] == label and r["refine"] == refine]
+        if not own:
+            continue
+        rows.append({"label": label, "refine": refine, "atoms": own[0]["atoms"],
+                     "rate": statistics.median(r["rate"] for r in own),
+                     "pair_s": statistics.median(r["pair_s"] for r in own),
+                     "peak_mb": max(r["peak_mb"] for r in own),
+                     "load": max(r["load"] for r in own), "repeats": len(own)})
+    return rows
+
+
+def markdown(rows, args):
+    lines = [f"Taylor 3-D, first {args.steps} steps, 1 rank, medians of {args.repeat} "
+             "interleaved repetitions. Rate: particle-steps per second of the time-step loop "
+             "(wall), each code with its own simulated particles.", "",
+             "| refine | variant | particles | M particle-steps/s | pair (s) | vs smd/ulsph | "
+             "vs sph/exlo scalar | peak MB | max load before |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for refine in args.refine:
+        at = [r for r in rows if r["refine"] == refine]
+        base = {r["label"]: r for r in at}
+        for r in at:
+            vs_ulsph = r["rate"] / base["smd/ulsph"]["rate"] if "smd/ulsph" in base else float("nan")
+            vs_scalar = (r["rate"] / base["sph/exlo scalar"]["rate"]
+                         if "sph/exlo scalar" in base and r["label"] != "smd/ulsph" else float("nan"))
+            lines.append(f"| {refine} | {r['label']} | {r['atoms']} | {r['rate'] / 1e6:.3f} | "
+                         f"{r['pair_s']:.2f} | {vs_ulsph:.2f} | "
+                         f"{'' if vs_scalar != vs_scalar else f'{vs_scalar:.2f}'} | "
+                         f"{r['peak_mb']:.0f} | {r['load']:.2f} |")
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--refine", nargs="+", default=["2", "4"])
+    parser.add_argument("--steps", type=int, default=200)
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--portable", default=None, help="plugin of the portable build (default: installed)")
+    parser.add_argument("--host", default=None, help="plugin built with -D SPHEXLO_HOST_ARCH=ON")
+    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--vars", nargs="*", default=[], metavar="NAME=VALUE",
+                        help="variables of the sph/exlo runs, e.g. viscosity=monaghan")
+    parser.add_argument("--out", default=os.path.join(HERE, "results"))
+    args = parser.parse_args()
+    all_variants = variants(args)
+    labels = [v[0] for v in all_variants]
+    runs = []
+    with tempfile.TemporaryDirectory() as workdir:
+        for refine in args.refine:
+            for _ in range(args.repeat):
+                for variant in all_variants:
+                    r = run_once(variant, refine, args.steps, workdir)
+                    runs.append(r)
+                    print(f"refine {refine} {r['label']:32s} {r['rate'] / 1e6:.3f} M/s pair {r['pair_s']:.2f} s "
+                          f"load {r['load']:.2f}", flush=True)
+    rows = [row for refine in args.refine for row in summary(runs, labels, refine)]
+    text = markdown(rows, args)
+    print(text)
+    os.makedirs(args.out, exist_ok=True)
+    with open(os.path.join(args.out, "throughput.md"), "w") as f:
+        f.write(text)
+    with open(os.path.join(args.out, "throughput.json"), "w") as f:
+        json.dump({"runs": runs, "medians": rows, "steps": args.steps}, f, indent=1)
+
+
+if __name__ == "__main__":
+    main()

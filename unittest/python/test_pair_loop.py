@@ -1,0 +1,138 @@
+"""The vector pair loop against the scalar reference, and the threads of the pair loop.
+
+The vector loop (pair_style sph/exlo ... loop vector, the default) evaluates the same pair
+routine as the scalar loop (loop scalar) on blocks of neighbours and accumulates in the
+same order, so the two give the same states; the bound is 1e-12 relative per column, the
+agreement the vector loop must keep with the reference. Threads (package omp N) split
+the neighbour list and reduce per-thread sums, which re-orders floating-point sums: the
+bound is 1e-12 relative after the short runs here, where the re-ordered round-off of
+1e-16 per evaluation has not grown beyond it."""
+
+import os
+
+import numpy as np
+import pytest
+
+from conftest import IRON, REPO, read_dump, run_lmp
+
+from sphexlo import launch
+
+# two Armco iron blocks colliding at 200 m/s next to a wall of mirror particles: migration,
+# re-neighbouring, plasticity, wall mirrors and compression in one short run
+SCENE = f"""
+PACKAGE
+units           si
+dimension       3
+boundary        s s s
+atom_style      atomic
+atom_modify     map array
+lattice         sc 1.0e-3
+region          box block -1 26 -1 6 -1 6
+create_box      1 box
+region          a block 0 9.5 0 5 0 5
+region          b block 12 21.5 0 5 0 5
+create_atoms    1 region a
+create_atoms    1 region b
+group           b region b
+mass            1 7.85e-6
+neighbor        2.0e-4 bin
+pair_style      sph/exlo 1.2e-3 PAIR_OPTIONS
+pair_coeff      * * {IRON} ArmcoIron
+fix             int all sph/exlo cfl 0.3 FIX_OPTIONS
+fix             w all wall/sph/exlo ylo 0.0
+velocity        b set -200.0 -20.0 0 units box
+fix             site all store/state 0 x y z
+run             100
+dump            d all custom 1 ${{out}} id f_site[1] f_site[2] f_site[3] x y z vx vy vz f_int[1] f_int[2] f_int[3] f_int[4] f_int[5] f_int[6] f_int[7] f_int[8] f_int[9]
+dump_modify     d sort id format float %.17g
+run             0
+"""
+COLUMNS = ["x", "y", "z", "vx", "vy", "vz"] + [f"f_int[{k}]" for k in range(1, 10)]
+
+# every set of pair terms the loop is specialised on, each viscosity model and kernel
+OPTIONS = [
+    ("monaghan", "viscosity monaghan", ""),
+    ("limited", "viscosity limited", ""),
+    ("balsara", "viscosity balsara", ""),
+    ("wendland2", "kernel wendland2 viscosity limited", ""),
+    ("wendland4", "kernel wendland4", ""),
+    ("artificial stress", "artificial_stress 0.3 4", ""),
+    ("correction", "correction yes", ""),
+    ("average form", "momentum average", ""),
+    ("summation", "density summation", ""),
+    ("xsph", "viscosity limited", "xsph 0.5"),
+]
+
+
+def by_site(snapshot):
+    order = np.lexsort((snapshot["f_site[3]"], snapshot["f_site[2]"], snapshot["f_site[1]"]))
+    return {name: values[order] for name, values in snapshot.items()}
+
+
+def max_relative_difference(a, b):
+    worst = 0.0
+    for name in COLUMNS:
+        scale = max(np.abs(a[name]).max(), np.abs(b[name]).max())
+        if scale > 0.0:
+            worst = max(worst, np.abs(a[name] - b[name]).max() / scale)
+    return worst
+
+
+def run_scene(tmp_path, name, pair_options, fix_options="", package="", nprocs=1):
+    script = tmp_path / f"in.{name}"
+    script.write_text(SCENE.replace("PAIR_OPTIONS", pair_options).replace("FIX_OPTIONS", fix_options)
+                      .replace("PACKAGE", package))
+    out = tmp_path / f"{name}.dump"
+    run_lmp(str(script), nprocs, {"out": out}, cwd=tmp_path)
+    return by_site(read_dump(out))
+
+
+@pytest.mark.parametrize("label,pair_options,fix_options", OPTIONS, ids=[o[0] for o in OPTIONS])
+def test_vector_loop_matches_scalar_reference(tmp_path, label, pair_options, fix_options):
+    """100 steps with each loop. Bound 1e-12 relative (measured: 0, the same sums)."""
+    scalar = run_scene(tmp_path, "scalar", pair_options + " loop scalar", fix_options)
+    vector = run_scene(tmp_path, "vector", pair_options + " loop vector", fix_options)
+    diff = max_relative_difference(scalar, vector)
+    print(f"{label}: vector vs scalar max relative difference {diff:.3e}")
+    assert diff <= 1e-12
+    assert scalar["f_int[9]"].max() > 0.0, "the scene should exercise plasticity"
+
+
+@pytest.mark.parametrize("viscosity", ["monaghan", "limited"])
+def test_two_threads_match_one(tmp_path, viscosity):
+    """package omp 1 against package omp 2 on one rank. Bound 1e-12 relative."""
+    one = run_scene(tmp_path, "one", f"viscosity {viscosity}", package="package omp 1")
+    two = run_scene(tmp_path, "two", f"viscosity {viscosity}", package="package omp 2")
+    diff = max_relative_difference(one, two)
+    print(f"{viscosity}: 1 vs 2 threads max relative difference {diff:.3e}")
+    assert diff <= 1e-12
+
+
+def test_ranks_and_threads_agree_on_taylor(tmp_path):
+    """The 3-D Taylor example for 100 steps on 2 ranks x 1 thread and on 1 rank x 2
+    threads. Bound 1e-12 relative on positions and velocities of the final dump."""
+    example = os.path.join(REPO, "examples", "taylor-3d", "in.taylor3d")
+    dumps = {}
+    for label, nprocs, threads in (("ranks", 2, 1), ("threads", 1, 2)):
+        dump = tmp_path / f"{label}.dump"
+        launch.run_lmp(example, {"nsteps": 100, "dumpfile": dump}, nprocs=nprocs,
+                       args=("-pk", "omp", str(threads)))
+        dumps[label] = read_dump(dump)
+    a, b = dumps["ranks"], dumps["threads"]
+    assert len(a["id"]) == len(b["id"]) == 2400
+    worst = 0.0
+    for name in ("x", "y", "z", "vx", "vy", "vz"):
+        scale = max(np.abs(a[name]).max(), np.abs(b[name]).max())
+        worst = max(worst, np.abs(a[name] - b[name]).max() / scale)
+    print(f"Taylor 2 ranks x 1 thread vs 1 rank x 2 threads: max relative difference {worst:.3e}")
+    assert worst <= 1e-12
+
+
+def test_unknown_loop_is_an_error(tmp_path):
+    script = tmp_path / "in.bad"
+    script.write_text(SCENE.replace("PAIR_OPTIONS", "loop fast").replace("FIX_OPTIONS", "")
+                      .replace("PACKAGE", ""))
+    with pytest.raises(RuntimeError) as error:
+        run_lmp(str(script), 1, {"out": tmp_path / "bad.dump"}, cwd=tmp_path)
+    assert "pair_style sph/exlo" in str(error.value) and "loop" in str(error.value)
+    assert "fast" in str(error.value)
