@@ -7,6 +7,18 @@
 // only describes the planes; pair sph/exlo creates the mirror images inside its
 // neighbour loop (so mirrors of LAMMPS ghost atoms come for free) and accumulates
 // the reaction force on each wall here.
+//
+// Friction (keyword friction mu): the mirrors of a free-slip wall exert only a normal
+// force. The pair style records, per particle, the normal force of each wall's mirrors;
+// after the force evaluation (post_force, before fix sph/exlo's corrector reads the
+// forces) each particle pushed by a wall gets the Coulomb force of sph_exlo_friction.h:
+// the force that stops its tangential motion within the step, capped by mu times its
+// normal force. With the predictor-corrector of fix sph/exlo the displacement of the
+// next step is dt u_new, u_new = u + dt f/m, u = v - dt/2 a_old (v the predicted
+// velocity, a_old the acceleration stored at the last step): u_new is the trial
+// velocity, and a particle that sticks does not move in the next step. The friction
+// work is turned into heat of the particle (its energy rate), so the energy of the
+// material is conserved as without friction; the heat is also summed for output.
 
 #include "fix_wall_sph_exlo.h"
 
@@ -15,11 +27,14 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "modify.h"
 #include "pair.h"
 #include "update.h"
 
 #include "sph_exlo_args.h"
+#include "sph_exlo_friction.h"
 #include "sph_exlo_interface.h"
+#include "sph_exlo_state.h"
 
 #include <cmath>
 #include <cstring>
@@ -33,9 +48,11 @@ static const char *const FACES[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
 /* ---------------------------------------------------------------------- */
 
 FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), velocity(0.0), noslip(0), bonded(0), start_time(0.0), work(0.0), reflected(0)
+    Fix(lmp, narg, arg), velocity(0.0), noslip(0), bonded(0), start_time(0.0), work(0.0),
+    reflected(0), friction(0.0), friction_heat(0.0), fix_state(nullptr), rates(nullptr)
 {
   const std::string cmd = "fix wall/sph/exlo";
+  bool friction_given = false;
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -60,12 +77,20 @@ FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
       bonded = choice_arg(error, cmd, key, arg[iarg + 1], {"unilateral", "bonded"});
     } else if (key == "velocity") {
       velocity = numeric_arg(error, cmd, key, arg[iarg + 1]);
+    } else if (key == "friction") {
+      friction = bounded_arg(error, cmd, key, arg[iarg + 1], 0.0, true);
+      friction_given = true;
     } else {
       error->all(FLERR, "{}: unknown keyword {}", cmd, key);
     }
     iarg += 2;
   }
   if (walls.empty()) error->all(FLERR, "{}: no wall given (use xlo, xhi, ylo, yhi, zlo, zhi)", cmd);
+  // friction acts on the tangential motion that free-slip mirrors leave; slip no
+  // reverses it in the mirrors, the sticking limit of its own
+  if (friction_given && noslip)
+    error->all(FLERR, "{}: friction and slip no exclude each other (slip no is the sticking "
+               "limit; friction needs the free-slip mirrors)", cmd);
 
   for (const auto &w : walls)
     if (domain->periodicity[w.axis])
@@ -73,7 +98,8 @@ FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
 
   restart_global = 1;
   vector_flag = 1;
-  size_vector = walls.size() + 2;
+  size_vector = walls.size() + 3;
+  comm_reverse = friction > 0.0 ? walls.size() : 0;    // the normal forces on ghost atoms
   global_freq = 1;
   extvector = 1;
   start_time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
@@ -83,7 +109,8 @@ FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
 
 int FixWallSPHExlo::setmask()
 {
-  return END_OF_STEP;
+  // without friction nothing is done between the force evaluation and the corrector
+  return END_OF_STEP | (friction > 0.0 ? POST_FORCE : 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -99,6 +126,41 @@ void FixWallSPHExlo::init()
                  "fix wall/sph/exlo: wall {} is normal to the periodic dimension {} (after "
                  "change_box?): a wall needs a non-periodic boundary",
                  FACES[2 * w.axis + (w.side > 0 ? 0 : 1)], "xyz"[w.axis]);
+  if (friction > 0.0) {
+    const auto owners = modify->get_fix_by_style("^sph/exlo$");
+    fix_state = owners.empty() ? nullptr : owners.front();
+    if (!fix_state)
+      error->all(FLERR, "fix wall/sph/exlo: friction needs fix sph/exlo (the integrator whose "
+                 "stored accelerations give the tangential motion of a step)");
+    int dim = 0;
+    rates = static_cast<const ParticleRates *>(force->pair->extract("sph/exlo:rates", dim));
+    check_force_order();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the sticking force balances the tangential force on a particle: forces added by
+   fixes whose post_force runs after this one are not in it
+------------------------------------------------------------------------- */
+
+void FixWallSPHExlo::check_force_order()
+{
+  if (order_warned) return;
+  bool after = false;
+  for (int n = 0; n < modify->nfix; n++) {
+    const Fix *ifix = modify->fix[n];
+    if (ifix == this) {
+      after = true;
+      continue;
+    }
+    if (after && (modify->fmask[n] & POST_FORCE) && comm->me == 0)
+      error->warning(FLERR,
+                     "fix wall/sph/exlo {}: fix {} ({}) adds its forces after the wall "
+                     "friction, which then does not hold against them; define it before "
+                     "fix {}",
+                     id, ifix->id, ifix->style, id);
+    if (after && (modify->fmask[n] & POST_FORCE)) order_warned = true;
+  }
 }
 
 void FixWallSPHExlo::setup(int /*vflag*/)
@@ -169,8 +231,80 @@ void FixWallSPHExlo::append_planes(std::vector<MirrorPlane> &planes)
     p.noslip = noslip != 0;
     p.bonded = bonded != 0;
     p.force = w.force;
+    if (friction > 0.0) {
+      w.normal_force.assign(atom->nlocal + atom->nghost, 0.0);
+      p.normal_force = w.normal_force.data();
+    }
     planes.push_back(p);
   }
+}
+
+/* ----------------------------------------------------------------------
+   Coulomb friction of every particle that the mirrors of a wall push away from
+   it (see the top of the file). Runs after the force evaluation, before the
+   corrector of fix sph/exlo, which then integrates the friction force and heat.
+------------------------------------------------------------------------- */
+
+void FixWallSPHExlo::post_force(int /*vflag*/)
+{
+  // the normal forces that the pair put on ghost atoms belong to their owners
+  if (force->newton_pair) comm->reverse_comm(this);
+
+  double **v = atom->v;
+  double **f = atom->f;
+  double **state = fix_state->array_atom;
+  double *denergy = rates->denergy;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const double *mass = atom->mass;
+  const double *rmass = atom->rmass;
+  const int dim = domain->dimension;
+  const double dt = update->dt;
+  double heat = 0.0;
+
+  for (const auto &w : walls) {
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(mask[i] & groupbit) || !(w.normal_force[i] > 0.0)) continue;
+      const double m = rmass ? rmass[i] : mass[type[i]];
+      const double *acc = &state[i][State::ACC];
+      // the walls move only along their normal: their tangential velocity is zero
+      double u[3] = {0.0, 0.0, 0.0}, trial[3] = {0.0, 0.0, 0.0}, F[3];
+      for (int k = 0; k < dim; k++) {
+        if (k == w.axis) continue;
+        u[k] = v[i][k] - 0.5 * dt * acc[k];
+        trial[k] = u[k] + dt * f[i][k] / m;
+      }
+      coulomb_force(friction, w.normal_force[i], m, dt, trial, F);
+      // heat = -F . v_end dt, v_end = u + dt/2 (f + F)/m the velocity after the
+      // corrector: the kinetic energy that the friction takes from the particle
+      double q = 0.0;
+      for (int k = 0; k < dim; k++) {
+        if (k == w.axis) continue;
+        f[i][k] += F[k];
+        q -= F[k] * (u[k] + 0.5 * dt * f[i][k] / m);
+      }
+      denergy[i] += q / m;
+      heat += q * dt;
+    }
+  }
+  double total = 0.0;
+  MPI_Allreduce(&heat, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  friction_heat += total;
+}
+
+int FixWallSPHExlo::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (const auto &w : walls) buf[m++] = w.normal_force[i];
+  return m;
+}
+
+void FixWallSPHExlo::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (auto &w : walls) w.normal_force[list[i]] += buf[m++];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -232,13 +366,15 @@ void FixWallSPHExlo::check_crossing(bool reflect)
 
 /* ----------------------------------------------------------------------
    1..n: force of the material on each wall along its outward normal (a
-   compressive load is positive); n+1: work done by the material on the walls
+   compressive load is positive); n+1: work done by the material on the walls;
+   n+2: particles put back; n+3: heat generated by the friction
 ------------------------------------------------------------------------- */
 
 double FixWallSPHExlo::compute_vector(int n)
 {
   if (n == static_cast<int>(walls.size())) return work;
   if (n == static_cast<int>(walls.size()) + 1) return static_cast<double>(reflected);
+  if (n == static_cast<int>(walls.size()) + 2) return friction_heat;
   const Wall &w = walls[n];
   double local = w.force[w.axis], global = 0.0;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, world);
@@ -247,22 +383,28 @@ double FixWallSPHExlo::compute_vector(int n)
 
 /* ---------------------------------------------------------------------- */
 
+// The first value is minus the number of values that follow. Files written before the
+// friction heat was added hold start_time, work and reflected only; their first value,
+// a simulation time, is never negative.
 void FixWallSPHExlo::write_restart(FILE *fp)
 {
-  double list[3] = {start_time, work, static_cast<double>(reflected)};
+  double list[5] = {-4.0, start_time, work, static_cast<double>(reflected), friction_heat};
   if (comm->me == 0) {
-    int size = 3 * sizeof(double);
+    int size = 5 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3, fp);
+    fwrite(list, sizeof(double), 5, fp);
   }
 }
 
 void FixWallSPHExlo::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
+  const bool counted = list[0] < 0.0;
+  if (counted) list++;
   start_time = list[0];
   work = list[1];
   reflected = static_cast<bigint>(list[2]);
+  friction_heat = counted ? list[3] : 0.0;
 }
 
 /* ----------------------------------------------------------------------

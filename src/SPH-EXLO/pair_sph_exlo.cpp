@@ -434,6 +434,7 @@ void PairSPHExlo::begin_evaluation()
   same_body = nullptr;
   rates.contact_frequency = nullptr;
   rates.contact_energy = 0.0;
+  rates.contact_heat = 0.0;
   if (contact) {
     contact->prepare(list);
     same_body = contact->same_body_counts();
@@ -475,9 +476,10 @@ void PairSPHExlo::compute(int eflag, int vflag)
   const int flags = term_flags();
   with_kernel_type(kern.type, [&](auto k) { dispatch_pairs<decltype(k)::value>(flags); });
   if (contact) {
-    contact->compute(list, support_count);
+    contact->compute(list, support_count, state, denergy);
     rates.contact_frequency = contact->frequency();
     rates.contact_energy = contact->energy();
+    rates.contact_heat = contact->heat_rate();
   }
 
   if (force->newton_pair) comm->reverse_comm(this, reverse_size());
@@ -778,10 +780,9 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
                                                        art, art_power, r);
       const double mi = mass_of(i), mj = mass_of(j);
       const double mm = mi * mj;
-      for (int d = 0; d < 3; d++) {
-        f[i][d] += mm * r.acc[d];
-        wall.force[d] -= mm * r.acc[d];
-      }
+      const double fm[3] = {mm * r.acc[0], mm * r.acc[1], mm * r.acc[2]};
+      for (int d = 0; d < 3; d++) f[i][d] += fm[d];
+      wall.tally(i, fm);
       drho[i] += mj * r.vdotg;
       denergy[i] += mj * r.ework;
       if (T::STRENGTH) subtract_outer<3>(vgrad[i], T::AVERAGE ? mj / density[j] : mj, r.dv, r.g);
@@ -1027,6 +1028,11 @@ void *PairSPHExlo::extract(const char *name, int &dim)
   if (strcmp(name, "sph/exlo:ghost_gradient") == 0) {
     ghost_gradient = needs_gradient(make_viscosity(viscosity_type, alpha, beta, eta2, h_input));
     return (void *) &ghost_gradient;
+  }
+  // contact friction reads the acceleration of the last step of the ghost atoms
+  if (strcmp(name, "sph/exlo:ghost_acceleration") == 0) {
+    ghost_acceleration = contact && contact->friction() > 0.0;
+    return (void *) &ghost_acceleration;
   }
   return nullptr;
 }

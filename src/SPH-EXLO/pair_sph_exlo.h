@@ -59,6 +59,7 @@ class PairSPHExlo : public Pair {
   double alpha, beta, eta2;  // viscosity coefficients, eta2 = (eta h)^2 / h^2
   SPHExlo_NS::ViscosityModel viscosity;
   int ghost_gradient = 0;    // 1: the viscosity reads the velocity gradient of ghost atoms
+  int ghost_acceleration = 0;    // 1: contact friction reads the acceleration of ghost atoms
   int momentum_form;
   double art_epsilon;          // Monaghan artificial stress factor, 0 = off
   int art_power;               // exponent n of W(r)/W(dp)

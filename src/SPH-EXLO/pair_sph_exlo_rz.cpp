@@ -391,8 +391,8 @@ void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, const Viscosity &
   f[ia][0] += fx;
   f[ia][1] += fy;
   if (img.wall) {
-    img.wall->force[0] -= fx;
-    img.wall->force[1] -= fy;
+    const double fm[3] = {fx, fy, 0.0};
+    img.wall->tally(ia, fm);
   }
   denergy[ia] += mb * 0.5 * r.pi * r.vdotg;    // r.ework, in this loop's order
   subtract_outer<2>(vgrad[ia], sign * mb, r.dv, r.g);

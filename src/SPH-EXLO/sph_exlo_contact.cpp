@@ -53,6 +53,19 @@
 // i.e. each column is a row of spheres of diameter dp, so the overlap at a given
 // contact stress is the same as in 3d.
 //
+// Friction (sub-keyword friction mu): an overlapping pair also gets the Coulomb force of
+// sph_exlo_friction.h against the tangential part (normal to x_ij) of its relative
+// velocity, bounded by mu F: the force that stops the relative tangential motion within
+// the step for the reduced mass m_i m_j/(m_i + m_j), capped on the cone. The velocity
+// is that of the next displacement of the predictor-corrector, u = v - dt/2 a_old (v
+// the predicted velocity, a_old the acceleration stored at the last step; fix sph/exlo
+// sends it to the ghost atoms when friction is on). The stop uses only the velocities:
+// other tangential forces on the pair (a push, the stress in the bodies) are not
+// balanced within the step, so under a sustained tangential load below the cone a pair
+// slips at the speed at which the friction force m u/dt equals the load, load dt/m per
+// pair, instead of sticking exactly. The friction work is heat: each particle of the
+// pair gets half of it as internal energy, so the energy of fix sph/exlo is conserved.
+//
 // The pass uses the half neighbour list of the SPH loops (cutoff 2h >= r_i + r_j),
 // with newton on or off like the rest; it keeps no state (bodies are atom types or
 // molecule IDs, both in restart files) and needs no communication beyond the forces.
@@ -66,9 +79,12 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "update.h"
 
 #include "sph_exlo_args.h"
+#include "sph_exlo_friction.h"
 #include "sph_exlo_pair_interaction.h"
+#include "sph_exlo_state.h"
 
 #include <cmath>
 
@@ -76,7 +92,8 @@ using namespace LAMMPS_NS;
 using namespace SPHExlo_NS;
 
 /* ----------------------------------------------------------------------
-   contact type|molecule [stiffness s]: returns the index of the next keyword
+   contact type|molecule [stiffness s] [friction mu]: returns the index of the
+   next keyword
 ------------------------------------------------------------------------- */
 
 SPHExloContact::SPHExloContact(LAMMPS *lmp, Pair *owner) : Pointers(lmp), pair(owner) {}
@@ -99,11 +116,19 @@ int SPHExloContact::settings(int narg, char **arg, int iarg)
     error->all(FLERR, "{}: body must be type or molecule, got {}", cmd, value);
   }
   iarg += 2;
-  if (iarg < narg && std::string(arg[iarg]) == "stiffness") {
-    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, cmd + " stiffness", error);
-    contact_stiffness = numeric_arg(error, cmd, "stiffness", arg[iarg + 1]);
-    if (!(contact_stiffness > 0.0))
-      error->all(FLERR, "{}: stiffness must be > 0, got {}", cmd, arg[iarg + 1]);
+  contact_stiffness = 1.0;
+  contact_friction = 0.0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key != "stiffness" && key != "friction") break;
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, cmd + " " + key, error);
+    if (key == "stiffness") {
+      contact_stiffness = numeric_arg(error, cmd, key, arg[iarg + 1]);
+      if (!(contact_stiffness > 0.0))
+        error->all(FLERR, "{}: stiffness must be > 0, got {}", cmd, arg[iarg + 1]);
+    } else {
+      contact_friction = bounded_arg(error, cmd, key, arg[iarg + 1], 0.0, true);
+    }
     iarg += 2;
   }
   return iarg;
@@ -168,6 +193,7 @@ void SPHExloContact::init(const MaterialTable &materials, double h)
 void SPHExloContact::prepare(NeighList *list)
 {
   contact_energy_local = 0.0;
+  friction_heat_local = 0.0;
   if (neighbor->ncalls != partition_build || list != partition_list) partition_neighbours(list);
   contact_omega.assign(atom->nlocal, 0.0);
 }
@@ -213,7 +239,8 @@ void SPHExloContact::partition_neighbours(NeighList *list)
    the contact forces between particles of different bodies
 ------------------------------------------------------------------------- */
 
-void SPHExloContact::compute(NeighList *list, double *support_count)
+void SPHExloContact::compute(NeighList *list, double *support_count, double **state,
+                             double *denergy)
 {
   double **x = atom->x;
   double **f = atom->f;
@@ -271,7 +298,55 @@ void SPHExloContact::compute(NeighList *list, double *support_count)
         energy += 0.5 * u;    // the rank that owns j counts the other half
       }
       if (pair->evflag) pair->ev_tally(i, j, nlocal, newton_pair, u, 0.0, fpair, dx, dy, dz);
+      if (contact_friction > 0.0 && r > 0.0) {
+        const double del[3] = {dx, dy, dz};
+        add_friction(i, j, del, r, fmag, state, denergy);
+      }
     }
   }
   contact_energy_local = energy;
+}
+
+/* ----------------------------------------------------------------------
+   Coulomb friction of the overlapping pair i, j with the normal force fmag
+   along del = x_i - x_j, |del| = r (see the top of the file)
+------------------------------------------------------------------------- */
+
+void SPHExloContact::add_friction(int i, int j, const double *del, double r, double fmag,
+                                  double **state, double *denergy)
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double dt = update->dt;
+  const double mi = atom->mass[atom->type[i]], mj = atom->mass[atom->type[j]];
+  const double *ai = &state[i][State::ACC], *aj = &state[j][State::ACC];
+
+  // tangential relative velocity of the next displacement
+  double w[3], dv[3];
+  double wn = 0.0;
+  for (int k = 0; k < 3; k++) {
+    w[k] = (v[i][k] - 0.5 * dt * ai[k]) - (v[j][k] - 0.5 * dt * aj[k]);
+    dv[k] = v[i][k] - v[j][k];
+    wn += w[k] * del[k] / r;
+  }
+  for (int k = 0; k < 3; k++) w[k] -= wn * del[k] / r;
+  double F[3];
+  coulomb_force(contact_friction, fmag, mi * mj / (mi + mj), dt, w, F);
+
+  // heat: the work of the pair's friction forces at the predicted velocities,
+  // half to each particle
+  const double q = -(F[0] * dv[0] + F[1] * dv[1] + F[2] * dv[2]);
+  for (int k = 0; k < 3; k++) f[i][k] += F[k];
+  denergy[i] += 0.5 * q / mi;
+  if (newton_pair || j < nlocal) {
+    for (int k = 0; k < 3; k++) f[j][k] -= F[k];
+    denergy[j] += 0.5 * q / mj;
+    friction_heat_local += q;
+  } else {
+    friction_heat_local += 0.5 * q;    // the rank that owns j counts the other half
+  }
+  // (the global virial of the pair style, from f . r, includes these forces; per-atom
+  // virials do not)
 }

@@ -20,16 +20,23 @@ class SPHExloContact : protected Pointers {
  public:
   SPHExloContact(class LAMMPS *, class Pair *owner);
 
-  // contact type|molecule [stiffness s] at arg[iarg]; returns the next keyword's index
+  // contact type|molecule [stiffness s] [friction mu] at arg[iarg]; returns the next
+  // keyword's index
   int settings(int narg, char **arg, int iarg);
   void init(const SPHExlo_NS::MaterialTable &materials, double h);
   // before every evaluation: the list is reordered if it was rebuilt since the last one
   void prepare(class NeighList *list);
   // per local atom: how many of its neighbours, listed first, belong to its own body
   const int *same_body_counts() const { return same_body_count.data(); }
-  // the contact forces; marks atoms near another body as not isolated
-  void compute(class NeighList *list, double *support_count);
+  // the contact forces; marks atoms near another body as not isolated. With friction,
+  // state is the per-atom state (velocity and acceleration of the last step, also of
+  // the ghosts) and the friction heat goes into the energy rates denergy
+  void compute(class NeighList *list, double *support_count, double **state, double *denergy);
   double energy() const { return contact_energy_local; }
+  // this rank's share of the heat rate of the friction in the last evaluation
+  double heat_rate() const { return friction_heat_local; }
+  // the Coulomb coefficient between bodies, 0 = frictionless
+  double friction() const { return contact_friction; }
   // per local atom: the bound on the frequency sqrt(k/m_reduced) of the contacts it may
   // reach within a step
   double *frequency() { return contact_omega.data(); }
@@ -39,6 +46,7 @@ class SPHExloContact : protected Pointers {
   enum ContactBody { CONTACT_TYPE, CONTACT_MOLECULE };
   int contact_body = CONTACT_TYPE;
   double contact_stiffness = 1.0;       // factor on the stiffness taken from the materials
+  double contact_friction = 0.0;        // Coulomb coefficient mu
   double support_sq = 0.0;              // (2h)^2
   std::vector<tagint> body_ids;         // body id of each local and ghost atom
   std::vector<int> same_body_count;
@@ -49,8 +57,11 @@ class SPHExloContact : protected Pointers {
   std::vector<double> contact_k;        // per type pair: stiffness prefactor, flattened
   std::vector<double> contact_wmax;     // per type pair: contact frequency at full overlap
   double contact_energy_local = 0.0;
+  double friction_heat_local = 0.0;
 
   void partition_neighbours(class NeighList *list);
+  void add_friction(int i, int j, const double *del, double r, double fmag, double **state,
+                    double *denergy);
 };
 
 }    // namespace LAMMPS_NS

@@ -36,6 +36,7 @@ struct ParticleRates {
   double *viscous_signal = nullptr;  // signal speed of the artificial viscosity
   double *contact_frequency = nullptr;    // bound on contact frequencies; nullptr without contact
   double contact_energy = 0.0;       // this rank's share of the contact potential energy
+  double contact_heat = 0.0;         // this rank's share of the heat rate of contact friction
   double *nearest = nullptr;         // distance to the nearest neighbour, from set-up evaluations
 };
 

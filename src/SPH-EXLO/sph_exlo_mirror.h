@@ -28,6 +28,17 @@ struct MirrorPlane {
   bool noslip = false;
   bool bonded = false;     // false: a contact wall, no mirror for material in normal tension
   double *force = nullptr; // where the force on the wall is accumulated (3 values)
+  // with wall friction: per local and ghost atom, the normal force of this wall's mirrors
+  // on it (positive when pushed away from the wall), which bounds its friction force;
+  // nullptr for a frictionless wall
+  double *normal_force = nullptr;
+
+  // the force fi of a mirror on particle i: its reaction acts on the wall
+  void tally(int i, const double *fi) const
+  {
+    for (int k = 0; k < 3; k++) force[k] -= fi[k];
+    if (normal_force) normal_force[i] += side * fi[axis];
+  }
 
   // signed distance of a point from the plane, positive on the material side
   double distance(const double *x) const { return side * (x[axis] - position); }
