@@ -83,7 +83,7 @@ CASES = [
     ("wall slip value", ["boundary p p s"] + VALID + ["fix w all wall/sph/exlo zlo 0 slip sticky"], "slip must be free or no, got sticky"),
     ("wall contact value", ["boundary p p s"] + VALID + ["fix w all wall/sph/exlo zlo 0 contact glued"], "contact must be unilateral or bonded, got glued"),
     ("wall velocity text", ["boundary p p s"] + VALID + ["fix w all wall/sph/exlo zlo 0 velocity fast"], "velocity expects a number, got 'fast'"),
-    ("wall unknown keyword", ["boundary p p s"] + VALID + ["fix w all wall/sph/exlo zlo 0 friction 0.3"], "fix wall/sph/exlo: unknown keyword friction"),
+    ("wall unknown keyword", ["boundary p p s"] + VALID + ["fix w all wall/sph/exlo zlo 0 roughness 0.3"], "fix wall/sph/exlo: unknown keyword roughness"),
     ("wall z in 2d", ["dimension 2", "boundary p s p"] + SETUP[:2] + ["lattice sq 1.0e-3", "region box block 0 4 0 4 -0.5 0.5"] + SETUP[4:] + ["pair_style sph/exlo 1.2e-3", f"pair_coeff * * {IRON} ArmcoIron", "fix int all sph/exlo", "fix w all wall/sph/exlo zlo 0"], "no z wall in a 2d simulation"),
     ("wall without pair", ["boundary p p s"] + SETUP + ["pair_style zero 1e-3", "pair_coeff * *", "fix w all wall/sph/exlo zlo 0", "run 1"], "fix wall/sph/exlo requires pair_style sph/exlo"),
     ("atom behind wall", ["boundary p p s"] + VALID + ["fix w all wall/sph/exlo zlo 1.5e-3", "run 1"], "is behind wall zlo"),
