@@ -52,7 +52,6 @@ FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
     reflected(0), friction(0.0), friction_heat(0.0), fix_state(nullptr), rates(nullptr)
 {
   const std::string cmd = "fix wall/sph/exlo";
-  bool friction_given = false;
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
@@ -79,7 +78,6 @@ FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
       velocity = numeric_arg(error, cmd, key, arg[iarg + 1]);
     } else if (key == "friction") {
       friction = bounded_arg(error, cmd, key, arg[iarg + 1], 0.0, true);
-      friction_given = true;
     } else {
       error->all(FLERR, "{}: unknown keyword {}", cmd, key);
     }
@@ -87,10 +85,11 @@ FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
   }
   if (walls.empty()) error->all(FLERR, "{}: no wall given (use xlo, xhi, ylo, yhi, zlo, zhi)", cmd);
   // friction acts on the tangential motion that free-slip mirrors leave; slip no
-  // reverses it in the mirrors, the sticking limit of its own
-  if (friction_given && noslip)
-    error->all(FLERR, "{}: friction and slip no exclude each other (slip no is the sticking "
-               "limit; friction needs the free-slip mirrors)", cmd);
+  // reverses it in the mirrors, the sticking limit of its own (friction 0 adds nothing,
+  // so that an input with a variable mu also runs with slip no)
+  if (friction > 0.0 && noslip)
+    error->all(FLERR, "{}: friction {} and slip no exclude each other (slip no is the sticking "
+               "limit; friction needs the free-slip mirrors)", cmd, friction);
 
   for (const auto &w : walls)
     if (domain->periodicity[w.axis])

@@ -331,9 +331,9 @@ BAD = [
      "fix wall/sph/exlo: friction expects a number, got 'rough'"),
     ("wall missing", "fix w all wall/sph/exlo zlo 0.0 friction", "fix wall/sph/exlo friction"),
     ("wall slip no", "fix w all wall/sph/exlo zlo 0.0 slip no friction 0.2",
-     "fix wall/sph/exlo: friction and slip no exclude each other"),
-    ("wall slip no zero", "fix w all wall/sph/exlo zlo 0.0 friction 0 slip no",
-     "fix wall/sph/exlo: friction and slip no exclude each other"),
+     "fix wall/sph/exlo: friction 0.2 and slip no exclude each other"),
+    ("wall slip no after", "fix w all wall/sph/exlo zlo 0.0 friction 0.5 slip no",
+     "fix wall/sph/exlo: friction 0.5 and slip no exclude each other"),
     ("contact negative", "pair_style sph/exlo 1.2e-3 contact type friction -1",
      "pair_style sph/exlo contact: friction must be >= 0, got -1"),
     ("contact text", "pair_style sph/exlo 1.2e-3 contact type stiffness 2 friction high",
@@ -355,6 +355,16 @@ def test_bad_friction_input(lmp, name, command, message):
         for c in setup + [command]:
             lmp.command(c)
     assert message in str(info.value)
+
+
+def test_zero_friction_with_slip_no_is_accepted(lmp):
+    """friction 0 adds no force, so an input with a variable mu also runs with slip no."""
+    for c in ["units si", "dimension 3", "boundary p p s", "atom_style atomic",
+              f"lattice sc {DX}", "region box block 0 4 0 4 0 4", "create_box 1 box",
+              "create_atoms 1 box", f"mass 1 {M1}", f"pair_style sph/exlo {1.2 * DX}",
+              f"pair_coeff * * {IRON} ArmcoIronElastic", "fix int all sph/exlo",
+              "fix w all wall/sph/exlo zlo -0.5e-3 slip no friction 0.0"]:
+        lmp.command(c)
 
 
 def test_friction_after_a_force_fix_warns(tmp_path):
