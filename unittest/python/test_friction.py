@@ -37,20 +37,34 @@ def scalar(lmp, fix):
     return lmp.extract_fix(fix, LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR)
 
 
-def block_on_wall(lmp, mu, layers=10, push=None, wall_options=""):
-    """A block of `layers` layers, its lowest dx/2 above a wall at z = 0 with friction mu,
-    pressed onto it by g and brought to rest under the load; `push`: a tangential force
-    per particle along x (fix addforce, defined before the wall)."""
+def geometry(dim, layers_from, layers_to):
+    """Commands of the lattice and box, 4 spacings across (periodic), the material from
+    layer `layers_from` to `layers_to` along the normal (z in 3d, y in 2d plane strain)
+    as region blk; the particle mass, and the normal and its face."""
+    if dim == 3:
+        return ([f"lattice sc {DX} origin 0.5 0.5 0.5", "region box block 0 4 0 4 0 30",
+                 f"region blk block 0 4 0 4 {layers_from} {layers_to}"], M1, "0 0 1", "zlo")
+    return ([f"lattice sq {DX} origin 0.5 0.5 0.0", "region box block 0 4 0 30 -0.5 0.5",
+             f"region blk block 0 4 {layers_from} {layers_to} -0.5 0.5"], 7850.0 * DX**2, "0 1 0",
+            "ylo")
+
+
+def block_on_wall(lmp, mu, layers=10, push=None, wall_options="", dim=3):
+    """A block of `layers` layers, its lowest dx/2 above a wall with friction mu (z = 0,
+    or y = 0 in 2d), pressed onto it by g and brought to rest under the load (fix viscous
+    with a damping rate of 6e5/s); `push`: a tangential force per particle along x (fix
+    addforce, defined before the wall). Returns the particle mass."""
+    lattice, m, normal, face = geometry(dim, 0, layers)
+    down = " ".join(str(-int(c)) for c in normal.split())
     for command in [
-        "units si", "dimension 3", "boundary p p s", "atom_style atomic",
-        "atom_modify map array", f"lattice sc {DX} origin 0.5 0.5 0.5",
-        "region box block 0 4 0 4 0 30", "create_box 1 box",
-        f"region blk block 0 4 0 4 0 {layers}", "create_atoms 1 region blk",
-        f"mass 1 {M1}", f"neighbor {0.2 * DX} bin",
+        "units si", f"dimension {dim}", "boundary p p s" if dim == 3 else "boundary p s p",
+        "atom_style atomic", "atom_modify map array"] + lattice[:2] + [
+        "create_box 1 box", lattice[2], "create_atoms 1 region blk",
+        f"mass 1 {m}", f"neighbor {0.2 * DX} bin",
         f"pair_style sph/exlo {1.2 * DX}", f"pair_coeff * * {IRON} ArmcoIronElastic",
-        "fix int all sph/exlo cfl 0.3", f"fix g all gravity {G} vector 0 0 -1",
-        "fix damp all viscous 5.0",
-        f"fix w all wall/sph/exlo zlo 0.0 friction {mu} {wall_options}",
+        "fix int all sph/exlo cfl 0.3", f"fix g all gravity {G} vector {down}",
+        f"fix damp all viscous {6.4e5 * m}",
+        f"fix w all wall/sph/exlo {face} 0.0 friction {mu} {wall_options}",
         "variable xc equal xcm(all,x)", "variable vx equal vcm(all,x)",
     ]:
         lmp.command(command)
@@ -60,7 +74,8 @@ def block_on_wall(lmp, mu, layers=10, push=None, wall_options=""):
         # before the wall in the fix list, so that the sticking force balances it
         lmp.command("unfix w")
         lmp.command(f"fix push all addforce {push} 0 0")
-        lmp.command(f"fix w all wall/sph/exlo zlo 0.0 friction {mu} {wall_options}")
+        lmp.command(f"fix w all wall/sph/exlo {face} 0.0 friction {mu} {wall_options}")
+    return m
 
 
 def slide(lmp, xvar, vvar, duration, every=20):
@@ -82,13 +97,13 @@ def deceleration(ts, vs, v0):
     return -np.polyfit(ts[window], vs[window], 1)[0]
 
 
-@pytest.mark.parametrize("mu", [0.1, 0.3])
-def test_block_sliding_on_a_wall_stops_like_coulomb(lmp, mu):
+@pytest.mark.parametrize("mu,dim", [(0.1, 3), (0.3, 3), (0.3, 2)])
+def test_block_sliding_on_a_wall_stops_like_coulomb(lmp, mu, dim):
     """Deceleration mu g and stopping distance v0^2/(2 mu g) within 2 %, energy balance
-    within 1e-3 of the kinetic energy of the slide, heat = kinetic energy lost."""
+    within 1e-3 of the kinetic energy of the slide, heat = kinetic energy lost; in 3d
+    and in 2d plane strain."""
     v0 = 15.0 * mu    # the same stopping time 150 us for both
-    block_on_wall(lmp, mu)
-    mass = lmp.get_natoms() * M1
+    mass = block_on_wall(lmp, mu, dim=dim) * lmp.get_natoms()
     lmp.command(f"velocity all set {v0} NULL NULL units box")
     energy0 = vector(lmp, "int", 2) + scalar(lmp, "g")
     ke0 = 0.5 * mass * v0**2
@@ -149,43 +164,47 @@ def test_block_slides_above_the_friction_cone(lmp):
     assert acc == pytest.approx(1.0, abs=0.02)
 
 
-def two_blocks(lmp, mu, layers=5, push=0.0):
+def two_blocks(lmp, mu, layers=5, push=0.0, dim=3):
     """Blocks A (type 1, below) and B (type 2, above), each `layers` thick, touching,
     pressed together by opposite body forces G/10 and brought to rest; `push`: opposite
-    tangential forces per particle along x on B (+) and A (-)."""
+    tangential forces per unit mass along x on B (+) and A (-). Returns g and the
+    particle mass."""
     g = 0.1 * G
+    lattice_a, m, normal, _ = geometry(dim, 0, layers)
+    lattice_b = geometry(dim, layers, 2 * layers)[0]
+    down = " ".join(str(-int(c)) for c in normal.split())
     for command in [
-        "units si", "dimension 3", "boundary p p s", "atom_style atomic",
-        "atom_modify map array", f"lattice sc {DX} origin 0.5 0.5 0.5",
-        "region box block 0 4 0 4 0 30", "create_box 2 box",
-        f"region a block 0 4 0 4 0 {layers}", "create_atoms 1 region a",
-        f"region b block 0 4 0 4 {layers} {2 * layers}", "create_atoms 2 region b",
-        f"mass * {M1}", "group a type 1", "group b type 2", f"neighbor {0.2 * DX} bin",
+        "units si", f"dimension {dim}", "boundary p p s" if dim == 3 else "boundary p s p",
+        "atom_style atomic", "atom_modify map array"] + lattice_a[:2] + [
+        "create_box 2 box", lattice_a[2].replace("blk", "a"), "create_atoms 1 region a",
+        lattice_b[2].replace("blk", "b"), "create_atoms 2 region b",
+        f"mass * {m}", "group a type 1", "group b type 2", f"neighbor {0.2 * DX} bin",
         f"pair_style sph/exlo {1.2 * DX} contact type friction {mu}",
         f"pair_coeff * * {IRON} ArmcoIronElastic ArmcoIronElastic",
         "fix int all sph/exlo cfl 0.3",
-        f"fix ga a gravity {g} vector 0 0 1", f"fix gb b gravity {g} vector 0 0 -1",
-        "fix damp all viscous 5.0",
+        f"fix ga a gravity {g} vector {normal}", f"fix gb b gravity {g} vector {down}",
+        f"fix damp all viscous {6.4e5 * m}",
         "variable dx equal xcm(b,x)-xcm(a,x)", "variable dv equal vcm(b,x)-vcm(a,x)",
     ]:
         lmp.command(command)
     lmp.command("run 3000")
     lmp.command("unfix damp")
     if push:
-        lmp.command(f"fix pb b addforce {push * M1} 0 0")
-        lmp.command(f"fix pa a addforce {-push * M1} 0 0")
-    return g
+        lmp.command(f"fix pb b addforce {push * m} 0 0")
+        lmp.command(f"fix pa a addforce {-push * m} 0 0")
+    return g, m
 
 
-def test_block_sliding_on_a_block_stops_like_coulomb(lmp):
+@pytest.mark.parametrize("dim", [3, 2])
+def test_block_sliding_on_a_block_stops_like_coulomb(lmp, dim):
     """Relative deceleration 2 mu g and relative slide v0^2/(4 mu g) within 2 %, energy
     balance within 1e-3 of the kinetic energy of the slide, heat (f_int[6]) = kinetic
     energy lost. The slide is 0.2 % of a spacing: the particles of B stay on top of
     those of A (over a spacing, the particle surfaces are bumps whose slopes tilt the
     contact normal)."""
     mu, v0 = 0.3, 0.2
-    g = two_blocks(lmp, mu)
-    mass = lmp.get_natoms() * M1
+    g, m = two_blocks(lmp, mu, dim=dim)
+    mass = lmp.get_natoms() * m
     lmp.command(f"velocity b set {0.5 * v0} NULL NULL units box")
     lmp.command(f"velocity a set {-0.5 * v0} NULL NULL units box")
     energy = lambda: vector(lmp, "int", 2) + scalar(lmp, "ga") + scalar(lmp, "gb")
@@ -213,7 +232,7 @@ def test_contact_below_the_friction_cone_creeps_at_the_kinematic_rate(lmp):
     m* u / dt equals the load. Bound: relative slide within twice u t plus the elastic
     shear, and below 1 % of the free slide a t^2 (measured 0.3 %)."""
     mu, push = 0.3, 0.5
-    g = two_blocks(lmp, mu, push=push * mu * 0.1 * G)
+    g, _ = two_blocks(lmp, mu, push=push * mu * 0.1 * G)
     dt = lmp.get_thermo("dt")
     ts, xs, vs = slide(lmp, "dx", "dv", 8.0e-5, every=100)
     a_rel = 2.0 * push * mu * g
