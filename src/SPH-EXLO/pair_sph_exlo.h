@@ -60,6 +60,7 @@ class PairSPHExlo : public Pair {
   SPHExlo_NS::ViscosityModel viscosity;
   int ghost_gradient = 0;    // 1: the viscosity reads the velocity gradient of ghost atoms
   int ghost_acceleration = 0;    // 1: contact friction reads the acceleration of ghost atoms
+  double stable_courant = 1.0;    // largest stable cfl of the viscosity model
   int momentum_form;
   double art_epsilon;          // Monaghan artificial stress factor, 0 = off
   int art_power;               // exponent n of W(r)/W(dp)
