@@ -98,6 +98,52 @@ def add_errors(rows):
                 fine["order_L"] = math.log(e1 / e2) / math.log(float(fine["refine"] / coarse["refine"]))
 
 
+# the accuracy a run must reach for the time-to-solution column: final length within the
+# experimental band, footprint within 2 % of the footprint of the finest run of its own
+# code (the converged value of that code; the finest run itself cannot certify its own
+# convergence and does not count)
+FOOT_TOLERANCE = 0.02
+
+
+def reaches_accuracy(row, finest):
+    return (LENGTH_BAND[0] <= row["length_mm"] <= LENGTH_BAND[1]
+            and abs(row["footprint_mm"] - finest["footprint_mm"]) <= FOOT_TOLERANCE * finest["footprint_mm"]
+            and row["refine"] < finest["refine"])
+
+
+def time_to_accuracy(rows):
+    """Per code: the cheapest run (CPU seconds) that reaches the accuracy above, or None."""
+    out = {}
+    for code in LABELS:
+        own = [r for r in rows if r["code"] == code]
+        if not own:
+            continue
+        finest = max(own, key=lambda r: r["refine"])
+        reached = [r for r in own if reaches_accuracy(r, finest)]
+        out[code] = (min(reached, key=lambda r: r["cpu_s"]) if reached else None, finest)
+    return out
+
+
+def markdown_time_to_accuracy(rows):
+    """The time-to-solution table."""
+    tta = time_to_accuracy(rows)
+    lines = ["Time to solution: CPU seconds of the cheapest run whose final length is in the "
+             f"experimental band ({LENGTH_BAND[0]}-{LENGTH_BAND[1]} mm) and whose footprint is within "
+             f"{100 * FOOT_TOLERANCE:.0f} % of the footprint of the finest run of the same code:", "",
+             "| code | finest run (refine, D) | cheapest run reaching it (refine) | L (mm) | D (mm) | CPU (s) | "
+             "CPU / sph/exlo's |", "|---|---|---|---|---|---|---|"]
+    exlo = tta.get("sphexlo", (None, None))[0]
+    for code, (best, finest) in tta.items():
+        head = f"| {LABELS[code]} | {fmt_refine(finest['refine'])}, {finest['footprint_mm']:.2f} |"
+        if best is None:
+            lines.append(head + " not reached | | | | |")
+            continue
+        ratio = f"{best['cpu_s'] / exlo['cpu_s']:.2f}" if exlo else ""
+        lines.append(head + f" {fmt_refine(best['refine'])} | {best['length_mm']:.2f} | {best['footprint_mm']:.2f} | "
+                     f"{best['cpu_s']:.1f} | {ratio} |")
+    return "\n".join(lines) + "\n"
+
+
 def fmt_refine(refine):
     """A resolution as written on the command line: 1/3, 1, 2."""
     return str(refine) if refine.denominator != 1 else str(refine.numerator)
@@ -131,7 +177,7 @@ def markdown(rows):
         cells = [f"{at['sphexlo']['rate_cpu'] / at[c]['rate_cpu']:.2f} ({at['sphexlo']['rate'] / at[c]['rate']:.2f})"
                  if c in at else "" for c in ("ulsph", "tlsph")]
         lines.append(f"| {fmt_refine(refine)} | " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n\n" + markdown_time_to_accuracy(rows)
 
 
 def markdown_mpi(mpi):
@@ -155,7 +201,7 @@ def plot(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
     markers = {"sphexlo": "o-", "ulsph": "s--", "tlsph": "^:"}
     for code in ("sphexlo", "ulsph", "tlsph"):
         own = sorted((r for r in rows if r["code"] == code), key=lambda r: r["refine"])
@@ -171,9 +217,20 @@ def plot(rows, path):
     half_d = 0.5 * (FOOT_BAND[1] - FOOT_BAND[0])
     axes[0].axhline(half_l, color="grey", lw=0.8, ls="-.", label="half width of the experimental band")
     axes[1].axhline(half_d, color="grey", lw=0.8, ls="-.", label="half width of the experimental band")
+    # third panel: the CPU time to the accuracy of the time-to-solution table
+    tta = time_to_accuracy(rows)
+    names = [LABELS[c] for c in tta]
+    values = [best["cpu_s"] if best else 0.0 for best, _ in tta.values()]
+    bars = axes[2].bar(names, values, color=["C0", "C1", "C2"][:len(names)])
+    for bar, (best, _) in zip(bars, tta.values()):
+        axes[2].annotate(f"refine {fmt_refine(best['refine'])}" if best else "not reached",
+                         (bar.get_x() + bar.get_width() / 2, max(bar.get_height(), 1e-3)),
+                         ha="center", va="bottom", fontsize=8)
+    axes[2].set_ylabel("CPU time to the accuracy (s)")
+    axes[2].set_title(f"L in band, D within {100 * FOOT_TOLERANCE:.0f} % of own finest", fontsize=10)
     axes[0].set_ylabel("|final length - experiment| (mm)")
     axes[1].set_ylabel("|footprint diameter - experiment| (mm)")
-    for ax in axes:
+    for ax in axes[:2]:
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("CPU time of the run to rest, 1 rank (s)")

@@ -39,7 +39,7 @@ neighbor        2.0e-4 bin
 pair_style      sph/exlo 1.2e-3 PAIR_OPTIONS
 pair_coeff      * * {IRON} ArmcoIron
 fix             int all sph/exlo cfl 0.3 FIX_OPTIONS
-fix             w all wall/sph/exlo ylo 0.0
+fix             w all wall/sph/exlo ylo -0.5e-3
 velocity        b set -200.0 -20.0 0 units box
 fix             site all store/state 0 x y z
 run             100
@@ -110,13 +110,20 @@ def test_two_threads_match_one(tmp_path, viscosity):
 
 def test_ranks_and_threads_agree_on_taylor(tmp_path):
     """The 3-D Taylor example for 100 steps on 2 ranks x 1 thread and on 1 rank x 2
-    threads. Bound 1e-12 relative on positions and velocities of the final dump."""
-    example = os.path.join(REPO, "examples", "taylor-3d", "in.taylor3d")
+    threads. Bound 1e-12 relative on positions and velocities of the final dump (the
+    example's dump, written here with all 17 digits)."""
+    example = os.path.join(REPO, "examples", "taylor-3d")
+    text = open(os.path.join(example, "in.taylor3d")).read()
+    assert "format float %.8g" in text
+    full = tmp_path / "in.taylor3d"
+    full.write_text(text.replace("format float %.8g", "format float %.17g")
+                    .replace("../../potentials/", os.path.join(REPO, "potentials") + "/"))
     dumps = {}
     for label, nprocs, threads in (("ranks", 2, 1), ("threads", 1, 2)):
         dump = tmp_path / f"{label}.dump"
-        launch.run_lmp(example, {"nsteps": 100, "dumpfile": dump}, nprocs=nprocs,
-                       args=("-pk", "omp", str(threads)))
+        out = launch.run_lmp(full, {"nsteps": 100, "dumpfile": dump}, nprocs=nprocs,
+                             args=("-pk", "omp", str(threads))).output
+        assert f"with {nprocs} MPI tasks x {threads} OpenMP threads" in out
         dumps[label] = read_dump(dump)
     a, b = dumps["ranks"], dumps["threads"]
     assert len(a["id"]) == len(b["id"]) == 2400
