@@ -78,6 +78,7 @@ include(cmake/FindHostLAMMPS.cmake)
 add_library(sphexloplugin MODULE
   src/SPH-EXLO/sph_exlo_plugin.cpp
   src/SPH-EXLO/pair_sph_exlo.cpp
+  src/SPH-EXLO/pair_sph_exlo_loops.cpp
   src/SPH-EXLO/pair_sph_exlo_rz.cpp
   src/SPH-EXLO/fix_sph_exlo.cpp
   src/SPH-EXLO/fix_wall_sph_exlo.cpp

@@ -57,8 +57,9 @@ def run_once(variant, refine, steps, workdir):
     load = os.getloadavg()[0]
     result = run_lmp(example, v, plugin=plugin, args=extra, measure=True)
     seconds, nsteps, natoms = loop_time(result.output)
+    split = {name: section_time(result.output, name) for name in ("Pair", "Neigh", "Comm", "Modify", "Output")}
     return {"label": label, "refine": refine, "atoms": natoms, "steps": nsteps, "loop_s": seconds,
-            "rate": natoms * nsteps / seconds, "pair_s": section_time(result.output, "Pair"),
+            "rate": natoms * nsteps / seconds, "pair_s": split["Pair"], "split": split,
             "peak_mb": result.peak_mb, "load": load}
 
 

@@ -121,6 +121,7 @@ class PairSPHExlo : public Pair {
   void begin_evaluation();
   void start_sums(int i);    // density, pressure, sound speed and zeroed sums of atom i
   template <bool SPLIT> SPHExlo_NS::PairSide side(int i) const;
+  void evaluate_pairs(int flags);    // the loops, in pair_sph_exlo_loops.cpp
   template <SPHExlo_NS::KernelType K> void dispatch_pairs(int flags);
   template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void real_pairs(const Viscosity &);
   template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void scalar_pairs(const Viscosity &);

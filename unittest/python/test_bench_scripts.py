@@ -150,3 +150,58 @@ def test_report_files(tmp_path):
     data = json.loads((tmp_path / "sub" / "ladder.json").read_text(), parse_constant=refuse)
     assert data["results"]["plate-impact"]["a"]["metrics"]["hel_gpa"] == "nan"
     assert data["rows"][0]["case"] == "taylor-3d" and data["rows"][0]["values"]["b"] == "23.30"
+
+
+def _load(name):
+    spec = importlib.util.spec_from_file_location(name, os.path.join(REPO, "bench", f"{name}.py"))
+    module = importlib.util.module_from_spec(spec)
+    import sys
+    sys.path.insert(0, os.path.join(REPO, "bench"))
+    try:
+        spec.loader.exec_module(module)
+    finally:
+        sys.path.pop(0)
+    return module
+
+
+def test_time_to_accuracy():
+    """The cheapest run with the length in the band and the footprint within 2 % of the
+    finest run of its own code; the finest run itself does not count."""
+    from fractions import Fraction
+    sa = _load("speed_accuracy")
+    rows = [
+        {"code": "sphexlo", "refine": Fraction(1), "length_mm": 23.90, "footprint_mm": 18.0, "cpu_s": 3.0},
+        {"code": "sphexlo", "refine": Fraction(2), "length_mm": 23.58, "footprint_mm": 19.29, "cpu_s": 52.0},
+        {"code": "sphexlo", "refine": Fraction(3), "length_mm": 23.41, "footprint_mm": 19.44, "cpu_s": 313.0},
+        {"code": "sphexlo", "refine": Fraction(4), "length_mm": 23.19, "footprint_mm": 19.52, "cpu_s": 1083.0},
+        {"code": "ulsph", "refine": Fraction(2), "length_mm": 23.24, "footprint_mm": 15.88, "cpu_s": 97.0},
+        {"code": "ulsph", "refine": Fraction(3), "length_mm": 22.68, "footprint_mm": 17.15, "cpu_s": 570.0},
+    ]
+    result = sa.time_to_accuracy(rows)
+    best, finest = result["sphexlo"]
+    assert best["refine"] == 2 and finest["refine"] == 4
+    assert result["ulsph"][0] is None
+    # 2 % exactly at the bound is accepted, just above it is not
+    assert sa.reaches_accuracy({"refine": 1, "length_mm": 23.2, "footprint_mm": 19.52 * 0.98},
+                               {"refine": 2, "footprint_mm": 19.52})
+    assert not sa.reaches_accuracy({"refine": 1, "length_mm": 23.2, "footprint_mm": 19.52 * 0.979},
+                                   {"refine": 2, "footprint_mm": 19.52})
+    text = sa.markdown_time_to_accuracy(rows)
+    assert "| sph/exlo | 4, 19.52 | 2 | 23.58 | 19.29 | 52.0 | 1.00 |" in text
+    assert "| smd/ulsph | 3, 17.15 | not reached" in text
+
+
+def test_throughput_table():
+    tp = _load("throughput")
+    runs = [{"label": "smd/ulsph", "refine": "2", "atoms": 200, "rate": 1.0e5, "pair_s": 2.0, "peak_mb": 10, "load": 0.5},
+            {"label": "sph/exlo scalar", "refine": "2", "atoms": 100, "rate": 1.5e5, "pair_s": 1.0, "peak_mb": 9, "load": 0.5},
+            {"label": "sph/exlo vector", "refine": "2", "atoms": 100, "rate": 3.0e5, "pair_s": 0.5, "peak_mb": 9, "load": 0.5},
+            {"label": "sph/exlo vector", "refine": "2", "atoms": 100, "rate": 2.0e5, "pair_s": 0.7, "peak_mb": 9, "load": 0.7}]
+    labels = ["smd/ulsph", "sph/exlo scalar", "sph/exlo vector"]
+    rows = tp.summary(runs, labels, "2")
+    assert [r["rate"] for r in rows] == [1.0e5, 1.5e5, 2.5e5]
+
+    class Args:
+        refine, steps, repeat = ["2"], 10, 2
+    text = tp.markdown(rows, Args)
+    assert "| 2 | sph/exlo vector | 100 | 0.250 | 0.60 | 2.50 | 1.67 | 9 | 0.70 |" in text

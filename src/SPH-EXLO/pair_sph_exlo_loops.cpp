@@ -1,0 +1,549 @@
+/* ----------------------------------------------------------------------
+   SPH-EXLO: solid-mechanics SPH for extreme deformation, a LAMMPS plugin package.
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+// The pair loops of pair style sph/exlo: the choice of the loop specialised on the
+// kernel, the terms and the viscosity model; the vector loop over packed records and
+// blocks of neighbours on the threads of the rank (sph_exlo_pair_pack.h,
+// sph_exlo_pair_block.h); the scalar reference loop; and the pairs of wall mirrors. The
+// set-up of an evaluation and what follows the loops are in pair_sph_exlo.cpp.
+
+#include "pair_sph_exlo.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "neigh_list.h"
+
+#include "sph_exlo_pair_block.h"
+#include "sph_exlo_pair_interaction.h"
+#include "sph_exlo_pair_pack.h"
+#include "sph_exlo_state.h"
+#include "sph_exlo_tensor.h"
+
+#include <iterator>
+#include <utility>
+#include <variant>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+using namespace LAMMPS_NS;
+using namespace SPHExlo_NS;
+
+/* ----------------------------------------------------------------------
+   the pair sums of one evaluation, through the loop specialised on the kernel
+   and the term set of the run
+------------------------------------------------------------------------- */
+
+void PairSPHExlo::evaluate_pairs(int flags)
+{
+  with_kernel_type(kern.type, [&](auto k) { dispatch_pairs<decltype(k)::value>(flags); });
+}
+
+// every combination of terms a run can ask for: correction needs the velocity gradient
+// and the symmetric form; the average form always sums the velocity gradient
+static constexpr int TERM_SETS[] = {0, 1, 2, 3, 4, 5, 6, 7, 10, 11, 14, 15, 18, 19, 22, 23};
+
+// f(integral_constant<I>) for I = 0, 1, ... until one returns true
+template <class F, int... I> static bool any_index(F &&f, std::integer_sequence<int, I...>)
+{
+  return (f(std::integral_constant<int, I>()) || ...);
+}
+
+template <KernelType K> void PairSPHExlo::dispatch_pairs(int flags)
+{
+  auto run = [&](auto index) {
+    constexpr int T = TERM_SETS[decltype(index)::value];
+    if (flags != T) return false;
+    std::visit(
+        [&](const auto &visc) {
+          real_pairs<K, T>(visc);
+          if (!walls.empty()) mirror_pairs<K, T>(visc.wall());
+        },
+        viscosity);
+    return true;
+  };
+  const bool done = any_index(run, std::make_integer_sequence<int, std::size(TERM_SETS)>());
+  if (!done) error->all(FLERR, "pair_style sph/exlo: no pair loop for the term set {}", flags);
+}
+
+/* ----------------------------------------------------------------------
+   one side of an interaction: a real or LAMMPS ghost atom as it is now
+------------------------------------------------------------------------- */
+
+template <bool SPLIT> PairSide PairSPHExlo::side(int i) const
+{
+  // the bracket split into deviator and pressure (average and pairwise forms), or the
+  // per-atom sigma/rho^2 of the symmetric form
+  if constexpr (SPLIT)
+    return {atom->x[i], atom->v[i], density[i], csound[i], &state[i][State::S], pressure[i],
+            art_stress ? art_stress[i] : nullptr, &state[i][State::VGRAD]};
+  else
+    return {atom->x[i], atom->v[i], density[i], csound[i], sigma_rho2[i], p_rho2[i],
+            art_stress ? art_stress[i] : nullptr, &state[i][State::VGRAD]};
+}
+
+/* ----------------------------------------------------------------------
+   the threads of the vector pair loop: those of the rank (comm->nthreads, set
+   by package omp or OMP_NUM_THREADS)
+------------------------------------------------------------------------- */
+
+int PairSPHExlo::loop_threads() const
+{
+#if defined(_OPENMP)
+  return comm->nthreads > 1 ? comm->nthreads : 1;
+#else
+  return 1;
+#endif
+}
+
+// a tally of the virial or of per-atom quantities pair by pair (newton off, per-atom
+// virial): the scalar loop does it, which gives the same sums
+bool PairSPHExlo::per_pair_tally() const
+{
+  return vflag_global || vflag_atom || cvflag_atom || eflag_atom;
+}
+
+/* ----------------------------------------------------------------------
+   the pairs of real (owned and LAMMPS ghost) atoms, specialised on the kernel
+   and on the terms switched on. The vector loop packs the atoms, then each
+   thread takes a contiguous range of the neighbour list and sums into its own
+   records, which are reduced into the arrays of the pair style.
+------------------------------------------------------------------------- */
+
+template <KernelType K, int TERMS, class Viscosity>
+void PairSPHExlo::real_pairs(const Viscosity &visc)
+{
+  using T = TermSet<TERMS>;
+  if (!vector_loop || per_pair_tally()) {
+    scalar_pairs<K, TERMS>(visc);
+    return;
+  }
+  const int inum = list->inum;
+  const int nall = atom->nlocal + atom->nghost;
+  const int nthreads = loop_threads();
+  using P = PackedRecord<Viscosity::NEEDS_GRADIENT, T::ART>;
+  sum_layout = PairSumLayout(T::STRENGTH, T::XSPH, T::CORRECTION);
+  pair_pack.reserve(atom->nmax, P::WIDTH);
+  accumulators.reserve(nthreads, atom->nmax, sum_layout.width);
+  if (static_cast<int>(blocks.size()) < nthreads) blocks.resize(nthreads);
+
+  // thread t of n takes the part [t/n, (t+1)/n) of a range
+  auto part = [nthreads](int count, int t) {
+    return static_cast<int>(static_cast<long>(count) * t / nthreads);
+  };
+  auto run = [&](int t) {
+    pack_atoms<TERMS, Viscosity::NEEDS_GRADIENT>(part(nall, t), part(nall, t + 1));
+    accumulators.of(t).zero(nall);
+  };
+  auto sum = [&](int t) {
+    vector_pairs<K, TERMS>(visc, part(inum, t), part(inum, t + 1), accumulators.of(t), blocks[t]);
+  };
+  if (nthreads == 1) {
+    run(0);
+    sum(0);
+    reduce_sums(1, 0, nall);
+    return;
+  }
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads)
+  {
+    const int t = omp_get_thread_num();
+    run(t);
+#pragma omp barrier
+    sum(t);
+#pragma omp barrier
+    reduce_sums(nthreads, part(nall, t), part(nall, t + 1));
+  }
+#endif
+}
+
+/* ----------------------------------------------------------------------
+   the records of atoms [first, last) as the pair loop reads them: the bracket
+   as side() gives it (the deviator and p in the average form, sigma/rho^2 and
+   p/rho^2 in the symmetric form)
+------------------------------------------------------------------------- */
+
+template <int TERMS, bool GRADIENT> void PairSPHExlo::pack_atoms(int first, int last)
+{
+  using T = TermSet<TERMS>;
+  using P = PackedRecord<GRADIENT, T::ART>;
+  double **v = atom->v;
+  const int *type = atom->type;
+  for (int i = first; i < last; i++) {
+    double *rec = pair_pack.row(i);
+    for (int k = 0; k < 3; k++) rec[P::V + k] = v[i][k];
+    rec[P::D] = density[i];
+    rec[P::C] = csound[i];
+    rec[P::PR] = T::AVERAGE ? pressure[i] : p_rho2[i];
+    rec[P::MASS] = atom->rmass ? atom->rmass[i] : atom->mass[type[i]];
+    const double *A = T::AVERAGE ? &state[i][State::S] : sigma_rho2[i];
+    for (int k = 0; k < 6; k++) rec[P::A + k] = A[k];
+    if constexpr (GRADIENT)
+      for (int k = 0; k < 9; k++) rec[P::L + k] = state[i][State::VGRAD + k];
+    if constexpr (T::ART)
+      for (int k = 0; k < 6; k++) rec[P::R + k] = art_stress[i][k];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the neighbours of i within the support among the list entries [first, last)
+   (at most one block), from their records, into the columns of a block
+------------------------------------------------------------------------- */
+
+template <int TERMS, class Record>
+void PairSPHExlo::gather_neighbours(int i, const int *jlist, int first, int last, double cutoff_sq,
+                                    NeighbourBlock &block, const RecordArray &sums) const
+{
+  using T = TermSet<TERMS>;
+  const double *x = atom->x[0];    // the rows of atom->x are contiguous
+  const int *type = atom->type;
+  const int ntp1 = atom->ntypes + 1;
+  const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
+  // the neighbours within the support, without a jump: every entry is written at the
+  // next free place, which advances only for one within the support (the entries in
+  // the skin come in no order a jump could be predicted on)
+  double *dx = block.column(IN_DX), *dy = block.column(IN_DY), *dz = block.column(IN_DZ);
+  double *rsqs = block.column(IN_RSQ);
+  int *atoms = block.atom;
+  int n = 0;
+  for (int jj = first; jj < last; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double *xj = x + 3 * static_cast<size_t>(j);
+    const double delx = xi - xj[0], dely = yi - xj[1], delz = zi - xj[2];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    atoms[n] = j;
+    dx[n] = delx;
+    dy[n] = dely;
+    dz[n] = delz;
+    rsqs[n] = rsq;
+    n += rsq < cutoff_sq ? 1 : 0;
+  }
+  block.n = n;
+  // the pair equations read the records of the neighbours, then their sums are added
+  // to: ask for the cache lines now, so that their loads overlap
+  for (int k = 0; k < n; k++) {
+    pair_pack.prefetch(atoms[k], false);
+    sums.prefetch(atoms[k], true);
+  }
+  if constexpr (T::ART) {
+    double *art = block.column(IN_ART);
+    for (int k = 0; k < n; k++) art[k] = inv_w_spacing[type[i] * ntp1 + type[atoms[k]]];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the vector loop over the neighbour-list entries [first, last): the pairs of
+   each i are evaluated together, a block at a time, then i accumulates in
+   registers and the neighbours in the records sums, in the order of the
+   neighbour list and with the same arithmetic as the scalar loop
+------------------------------------------------------------------------- */
+
+template <KernelType K, int TERMS, class Viscosity>
+void PairSPHExlo::vector_pairs(const Viscosity &visc, int first, int last, RecordArray &sums,
+                               NeighbourBlock &block)
+{
+  using T = TermSet<TERMS>;
+  using P = PackedRecord<Viscosity::NEEDS_GRADIENT, T::ART>;
+  using S = PairSumLayout;
+  constexpr int N = NeighbourBlock::SIZE;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double cutoff_sq = 4.0 * kern.h * kern.h;
+  const int Lsum = sum_layout.L, Xsum = sum_layout.XSPH, Ksum = sum_layout.KMAT;
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
+  (void) inum;
+
+  for (int ii = first; ii < last; ii++) {
+    const int i = ilist[ii];
+    const double *rec = pair_pack.row(i);
+    const PairSide a{atom->x[i], rec + P::V, rec[P::D], rec[P::C], rec + P::A, rec[P::PR],
+                     rec + P::R, rec + P::L};
+    const double mi = rec[P::MASS];
+    const double lwi = T::AVERAGE ? mi / rec[P::D] : mi;    // weight of i in L_j
+    double *si = sums.row(i);
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0, mui = si[S::MU];
+    double counti = 0.0;
+    double Li[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    double xsi[3] = {0.0, 0.0, 0.0};
+    double Mi[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+
+    const int *jlist = firstneigh[i];
+    const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
+    for (int chunk = 0; chunk < jnum; chunk += N) {
+      gather_neighbours<TERMS, P>(i, jlist, chunk, chunk + N < jnum ? chunk + N : jnum, cutoff_sq,
+                                  block, sums);
+      block_interactions<TERMS, Viscosity, K>(kern, visc, a, pair_pack.row(0), block, art_power);
+
+      const double *out = block.column(0);
+      for (int k = 0; k < block.n; k++) {
+        const double *col = out + k;    // column c of this neighbour is col[c * N]
+        const int j = block.atom[k];
+        const double *recj = pair_pack.row(j);
+        const double mj = recj[P::MASS];
+        const double g[3] = {col[OUT_G * N], col[(OUT_G + 1) * N], col[(OUT_G + 2) * N]};
+        const double dv[3] = {col[OUT_DV * N], col[(OUT_DV + 1) * N], col[(OUT_DV + 2) * N]};
+        const double del[3] = {col[IN_DX * N], col[IN_DY * N], col[IN_DZ * N]};
+        const double vdotg = col[OUT_VDOTG * N], ework = col[OUT_EWORK * N];
+        const double compression = col[OUT_COMPRESSION * N];
+        double *sj = sums.row(j);
+
+        counti += 1.0;
+        sj[S::COUNT] += 1.0;
+        if (compression > mui) mui = compression;
+        if (compression > sj[S::MU]) sj[S::MU] = compression;
+        const double mm = mi * mj;
+        const double fx = mm * col[OUT_ACC * N], fy = mm * col[(OUT_ACC + 1) * N];
+        const double fz = mm * col[(OUT_ACC + 2) * N];
+        fxi += fx;
+        fyi += fy;
+        fzi += fz;
+        drhoi += mj * vdotg;
+        dei += mj * ework;
+        if (T::STRENGTH) subtract_outer<3>(Li, T::AVERAGE ? mj / recj[P::D] : mj, dv, g);
+        if (T::CORRECTION) subtract_outer<3>(Mi, mj, del, g);
+        const double wx = T::XSPH ? col[OUT_WX * N] : 0.0;
+        if (T::XSPH)
+          for (int m = 0; m < 3; m++) xsi[m] -= mj * wx * dv[m];
+
+        if (newton_pair || j < nlocal) {
+          // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
+          sj[S::F] -= fx;
+          sj[S::F + 1] -= fy;
+          sj[S::F + 2] -= fz;
+          sj[S::DRHO] += mi * vdotg;
+          sj[S::DE] += mi * ework;
+          if (T::STRENGTH) subtract_outer<3>(sj + Lsum, lwi, dv, g);
+          if (T::CORRECTION) subtract_outer<3>(sj + Ksum, mi, del, g);
+          if (T::XSPH)
+            for (int m = 0; m < 3; m++) sj[Xsum + m] += mi * wx * dv[m];
+        }
+      }
+    }
+    si[S::F] += fxi;
+    si[S::F + 1] += fyi;
+    si[S::F + 2] += fzi;
+    si[S::DRHO] += drhoi;
+    si[S::DE] += dei;
+    si[S::COUNT] += counti;
+    if (T::STRENGTH)
+      for (int k = 0; k < 9; k++) si[Lsum + k] += Li[k];
+    if (T::XSPH)
+      for (int k = 0; k < 3; k++) si[Xsum + k] += xsi[k];
+    if (T::CORRECTION)
+      for (int k = 0; k < 9; k++) si[Ksum + k] += Mi[k];
+    si[S::MU] = mui;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the records of all threads added into the arrays of the pair style, for the
+   atoms [first, last); the compression by its maximum
+------------------------------------------------------------------------- */
+
+void PairSPHExlo::reduce_sums(int nthreads, int first, int last)
+{
+  using S = PairSumLayout;
+  double **f = atom->f;
+  const int Lsum = sum_layout.L, Xsum = sum_layout.XSPH, Ksum = sum_layout.KMAT;
+  for (int t = 0; t < nthreads; t++) {
+    const RecordArray &sums = accumulators.of(t);
+    for (int i = first; i < last; i++) {
+      const double *s = sums.row(i);
+      for (int k = 0; k < 3; k++) f[i][k] += s[S::F + k];
+      drho[i] += s[S::DRHO];
+      denergy[i] += s[S::DE];
+      support_count[i] += s[S::COUNT];
+      if (s[S::MU] > mu_max[i]) mu_max[i] = s[S::MU];
+      if (Lsum >= 0)
+        for (int k = 0; k < 9; k++) vgrad[i][k] += s[Lsum + k];
+      if (Xsum >= 0)
+        for (int k = 0; k < 3; k++) xsph[i][k] += s[Xsum + k];
+      if (Ksum >= 0)
+        for (int k = 0; k < 9; k++) kmat[i][k] += s[Ksum + k];
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the scalar reference loop, on one thread: i accumulates in registers, j in
+   the arrays of the pair style; also the loop that tallies per pair
+------------------------------------------------------------------------- */
+
+template <KernelType K, int TERMS, class Viscosity>
+void PairSPHExlo::scalar_pairs(const Viscosity &visc)
+{
+  using T = TermSet<TERMS>;
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const double *mass = atom->mass;
+  const double *rmass = atom->rmass;
+  const int ntp1 = atom->ntypes + 1;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double cutoff_sq = 4.0 * kern.h * kern.h;
+
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const PairSide a = side<T::AVERAGE>(i);
+    const double mi = rmass ? rmass[i] : mass[type[i]];
+    const double lwi = T::AVERAGE ? mi / density[i] : mi;    // weight of i in L_j
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0, mui = mu_max[i];
+    double counti = 0.0;
+    double Li[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    double xsi[3] = {0.0, 0.0, 0.0};
+    double Mi[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+
+    const int *jlist = firstneigh[i];
+    const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      if (rsq >= cutoff_sq) continue;
+
+      PairRates r;
+      const double art = T::ART ? inv_w_spacing[type[i] * ntp1 + type[j]] : 0.0;
+      pair_interaction<Cartesian, TERMS, Viscosity, K>(kern, visc, a, side<T::AVERAGE>(j), del, rsq,
+                                                       1.0, art, art_power, r);
+      counti += 1.0;
+      support_count[j] += 1.0;
+      if (r.compression > mui) mui = r.compression;
+      if (r.compression > mu_max[j]) mu_max[j] = r.compression;
+
+      const double mj = rmass ? rmass[j] : mass[type[j]];
+      const double mm = mi * mj;
+      const double fx = mm * r.acc[0], fy = mm * r.acc[1], fz = mm * r.acc[2];
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      drhoi += mj * r.vdotg;
+      dei += mj * r.ework;
+      // (v_j - v_i) x grad_i W weighted by the neighbour's mass, and (x_j - x_i) x grad_i W,
+      // the moment matrix of the gradient correction
+      if (T::STRENGTH) subtract_outer<3>(Li, T::AVERAGE ? mj / density[j] : mj, r.dv, r.g);
+      if (T::CORRECTION) subtract_outer<3>(Mi, mj, del, r.g);
+      if (T::XSPH)
+        for (int k = 0; k < 3; k++) xsi[k] -= mj * r.wx * r.dv[k];
+
+      if (newton_pair || j < nlocal) {
+        // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        drho[j] += mi * r.vdotg;
+        denergy[j] += mi * r.ework;
+        if (T::STRENGTH) subtract_outer<3>(vgrad[j], lwi, r.dv, r.g);
+        if (T::CORRECTION) subtract_outer<3>(kmat[j], mi, del, r.g);
+        if (T::XSPH)
+          for (int k = 0; k < 3; k++) xsph[j][k] += mi * r.wx * r.dv[k];
+      }
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, del[0], del[1], del[2]);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    drho[i] += drhoi;
+    denergy[i] += dei;
+    support_count[i] += counti;
+    if (T::STRENGTH)
+      for (int k = 0; k < 9; k++) vgrad[i][k] += Li[k];
+    if (T::XSPH)
+      for (int k = 0; k < 3; k++) xsph[i][k] += xsi[k];
+    if (T::CORRECTION)
+      for (int k = 0; k < 9; k++) kmat[i][k] += Mi[k];
+    mu_max[i] = mui;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   rigid walls of reflected ghost particles: every particle within the kernel
+   support of a wall plane has a mirror image across it with the same mass,
+   density, energy and pressure, the reflected deviatoric stress and the
+   reflected velocity. Mirrors act on real particles through the same pair
+   equations and are never integrated. A mirror of j is within reach of i only
+   if j itself is (|x_i - R x_j| >= |x_i - x_j| for i, j on the same side), so
+   the neighbour list supplies every pair; the self-image of i comes on top.
+------------------------------------------------------------------------- */
+
+template <KernelType K, int TERMS_REAL, class Viscosity>
+void PairSPHExlo::mirror_pairs(const Viscosity &visc)
+{
+  // the mirror's deviator is reflected per pair: the symmetric bracket is formed per
+  // pair too, from the deviator and pressure of each side
+  constexpr int TERMS = (TERMS_REAL & TERM_AVERAGE) ? TERMS_REAL : (TERMS_REAL | TERM_PAIRWISE);
+  using T = TermSet<TERMS>;
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const int ntp1 = atom->ntypes + 1;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double support = kern.support();
+  const double cutoff_sq = support * support;
+
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
+
+  for (const auto &wall : walls) {
+    // the mirror of particle j, as seen by particle i
+    auto interact = [&](int i, int j) {
+      if (!wall.has_mirror(pressure[j], &state[j][State::S], v[j])) return;
+      double xm[3];
+      wall.mirror_position(x[j], xm);
+      const double del[3] = {x[i][0] - xm[0], x[i][1] - xm[1], x[i][2] - xm[2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      if (rsq >= cutoff_sq) return;
+      double vm[3], Am[6], Rm[6], Lm[9];
+      PairSide b = side<true>(j);
+      wall.mirror_velocity(v[j], vm);
+      wall.mirror_stress(b.A, Am);
+      if (b.R) wall.mirror_stress(b.R, Rm);
+      if (Viscosity::NEEDS_GRADIENT) wall.mirror_gradient(b.L, Lm);
+      b.x = xm;
+      b.v = vm;
+      b.A = Am;
+      b.R = b.R ? Rm : nullptr;
+      b.L = Lm;
+      PairRates r;
+      const double art = art_epsilon > 0.0 ? inv_w_spacing[type[i] * ntp1 + type[j]] : 0.0;
+      pair_interaction<Cartesian, TERMS, Viscosity, K>(kern, visc, side<true>(i), b, del, rsq, 1.0,
+                                                       art, art_power, r);
+      const double mi = mass_of(i), mj = mass_of(j);
+      const double mm = mi * mj;
+      const double fm[3] = {mm * r.acc[0], mm * r.acc[1], mm * r.acc[2]};
+      for (int d = 0; d < 3; d++) f[i][d] += fm[d];
+      wall.tally(i, fm);
+      drho[i] += mj * r.vdotg;
+      denergy[i] += mj * r.ework;
+      if (T::STRENGTH) subtract_outer<3>(vgrad[i], T::AVERAGE ? mj / density[j] : mj, r.dv, r.g);
+      if (r.compression > mu_max[i]) mu_max[i] = r.compression;
+      support_count[i] += 1.0;
+      if (T::CORRECTION) subtract_outer<3>(kmat[i], mj, del, r.g);
+      if (T::XSPH)
+        for (int d = 0; d < 3; d++) xsph[i][d] -= mj * r.wx * r.dv[d];
+    };
+
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (wall.distance(x[i]) >= support) continue;
+      interact(i, i);
+      const int *jlist = firstneigh[i];
+      // the mirror of j belongs to j's body: the same-body rule applies to it
+      const int jnum = same_body ? same_body[i] : numneigh[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (wall.distance(x[j]) >= support) continue;
+        interact(i, j);
+        if (newton_pair || j < nlocal) interact(j, i);
+      }
+    }
+  }
+}
+
