@@ -160,6 +160,8 @@ say "pytest: MPI and restart tests with $LAMMPS_PREFIX/bin/lmp and Open MPI's mp
      unittest/python/test_parallel_restart.py \
      "unittest/python/test_axisymmetric.py::test_two_ranks_agree_with_one" \
      "unittest/python/test_contact.py::test_ranks_newton_and_restart" \
+     "unittest/python/test_friction.py::test_ranks_newton_and_restart" \
+     "unittest/python/test_pair_loop.py::test_vector_loop_matches_scalar_reference" \
      "unittest/python/test_walls.py::test_taylor_with_wall_on_one_and_two_ranks" \
      "unittest/python/test_python_api.py::test_fields_gathered_from_two_ranks" \
      unittest/python/test_plugin_lookup.py) \
