@@ -133,6 +133,7 @@ class PairSPHExlo : public Pair {
   void gather_neighbours(int i, const int *jlist, int first, int last, double cutoff_sq,
                          SPHExlo_NS::NeighbourBlock &block, const SPHExlo_NS::RecordArray &sums) const;
   void reduce_sums(int nthreads, int first, int last);
+  SPHExlo_NS::AtomSums own_sums(int i) const;
   template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void mirror_pairs(const Viscosity &);
   double viscous_signal_of(double c, double mu) const;
   void sum_density();

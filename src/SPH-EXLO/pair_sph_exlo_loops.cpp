@@ -253,9 +253,15 @@ void PairSPHExlo::vector_pairs(const Viscosity &visc, int first, int last, Recor
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double cutoff_sq = 4.0 * kern.h * kern.h;
-  const int Lsum = sum_layout.L, Xsum = sum_layout.XSPH, Ksum = sum_layout.KMAT;
   const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
   (void) inum;
+  // the sums of atom j in the records of this thread
+  auto record_sums = [this](double *row) {
+    const PairSumLayout &l = sum_layout;
+    return AtomSums{row + S::F,    row + S::DRHO, row + S::DE,
+                    row + S::COUNT, row + S::MU,  l.L >= 0 ? row + l.L : nullptr,
+                    l.XSPH >= 0 ? row + l.XSPH : nullptr, l.KMAT >= 0 ? row + l.KMAT : nullptr};
+  };
 
   for (int ii = first; ii < last; ii++) {
     const int i = ilist[ii];
@@ -263,13 +269,8 @@ void PairSPHExlo::vector_pairs(const Viscosity &visc, int first, int last, Recor
     const PairSide a{atom->x[i], rec + P::V, rec[P::D], rec[P::C], rec + P::A, rec[P::PR],
                      rec + P::R, rec + P::L};
     const double mi = rec[P::MASS];
-    const double lwi = T::AVERAGE ? mi / rec[P::D] : mi;    // weight of i in L_j
     double *si = sums.row(i);
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0, mui = si[S::MU];
-    double counti = 0.0;
-    double Li[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    double xsi[3] = {0.0, 0.0, 0.0};
-    double Mi[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    PairAccumulator<TERMS> acc(mi, T::AVERAGE ? mi / rec[P::D] : mi, si[S::MU]);
 
     const int *jlist = firstneigh[i];
     const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
@@ -282,60 +283,25 @@ void PairSPHExlo::vector_pairs(const Viscosity &visc, int first, int last, Recor
       for (int k = 0; k < block.n; k++) {
         const double *col = out + k;    // column c of this neighbour is col[c * N]
         const int j = block.atom[k];
+        PairRates r;
+        for (int m = 0; m < 3; m++) {
+          r.acc[m] = col[(OUT_ACC + m) * N];
+          r.g[m] = col[(OUT_G + m) * N];
+          r.dv[m] = col[(OUT_DV + m) * N];
+        }
+        r.vdotg = col[OUT_VDOTG * N];
+        r.ework = col[OUT_EWORK * N];
+        r.compression = col[OUT_COMPRESSION * N];
+        r.wx = T::XSPH ? col[OUT_WX * N] : 0.0;
+        const double del[3] = {col[IN_DX * N], col[IN_DY * N], col[IN_DZ * N]};
         const double *recj = pair_pack.row(j);
         const double mj = recj[P::MASS];
-        const double g[3] = {col[OUT_G * N], col[(OUT_G + 1) * N], col[(OUT_G + 2) * N]};
-        const double dv[3] = {col[OUT_DV * N], col[(OUT_DV + 1) * N], col[(OUT_DV + 2) * N]};
-        const double del[3] = {col[IN_DX * N], col[IN_DY * N], col[IN_DZ * N]};
-        const double vdotg = col[OUT_VDOTG * N], ework = col[OUT_EWORK * N];
-        const double compression = col[OUT_COMPRESSION * N];
-        double *sj = sums.row(j);
-
-        counti += 1.0;
-        sj[S::COUNT] += 1.0;
-        if (compression > mui) mui = compression;
-        if (compression > sj[S::MU]) sj[S::MU] = compression;
-        const double mm = mi * mj;
-        const double fx = mm * col[OUT_ACC * N], fy = mm * col[(OUT_ACC + 1) * N];
-        const double fz = mm * col[(OUT_ACC + 2) * N];
-        fxi += fx;
-        fyi += fy;
-        fzi += fz;
-        drhoi += mj * vdotg;
-        dei += mj * ework;
-        if (T::STRENGTH) subtract_outer<3>(Li, T::AVERAGE ? mj / recj[P::D] : mj, dv, g);
-        if (T::CORRECTION) subtract_outer<3>(Mi, mj, del, g);
-        const double wx = T::XSPH ? col[OUT_WX * N] : 0.0;
-        if (T::XSPH)
-          for (int m = 0; m < 3; m++) xsi[m] -= mj * wx * dv[m];
-
-        if (newton_pair || j < nlocal) {
-          // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
-          sj[S::F] -= fx;
-          sj[S::F + 1] -= fy;
-          sj[S::F + 2] -= fz;
-          sj[S::DRHO] += mi * vdotg;
-          sj[S::DE] += mi * ework;
-          if (T::STRENGTH) subtract_outer<3>(sj + Lsum, lwi, dv, g);
-          if (T::CORRECTION) subtract_outer<3>(sj + Ksum, mi, del, g);
-          if (T::XSPH)
-            for (int m = 0; m < 3; m++) sj[Xsum + m] += mi * wx * dv[m];
-        }
+        double fi[3];
+        acc.add(record_sums(sums.row(j)), newton_pair || j < nlocal, mj,
+                T::AVERAGE ? mj / recj[P::D] : mj, del, r, fi);
       }
     }
-    si[S::F] += fxi;
-    si[S::F + 1] += fyi;
-    si[S::F + 2] += fzi;
-    si[S::DRHO] += drhoi;
-    si[S::DE] += dei;
-    si[S::COUNT] += counti;
-    if (T::STRENGTH)
-      for (int k = 0; k < 9; k++) si[Lsum + k] += Li[k];
-    if (T::XSPH)
-      for (int k = 0; k < 3; k++) si[Xsum + k] += xsi[k];
-    if (T::CORRECTION)
-      for (int k = 0; k < 9; k++) si[Ksum + k] += Mi[k];
-    si[S::MU] = mui;
+    acc.finish(record_sums(si));
   }
 }
 
@@ -378,7 +344,6 @@ void PairSPHExlo::scalar_pairs(const Viscosity &visc)
 {
   using T = TermSet<TERMS>;
   double **x = atom->x;
-  double **f = atom->f;
   const int *type = atom->type;
   const double *mass = atom->mass;
   const double *rmass = atom->rmass;
@@ -393,12 +358,7 @@ void PairSPHExlo::scalar_pairs(const Viscosity &visc)
     const int i = ilist[ii];
     const PairSide a = side<T::AVERAGE>(i);
     const double mi = rmass ? rmass[i] : mass[type[i]];
-    const double lwi = T::AVERAGE ? mi / density[i] : mi;    // weight of i in L_j
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0, mui = mu_max[i];
-    double counti = 0.0;
-    double Li[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    double xsi[3] = {0.0, 0.0, 0.0};
-    double Mi[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    PairAccumulator<TERMS> acc(mi, T::AVERAGE ? mi / density[i] : mi, mu_max[i]);
 
     const int *jlist = firstneigh[i];
     const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
@@ -412,54 +372,21 @@ void PairSPHExlo::scalar_pairs(const Viscosity &visc)
       const double art = T::ART ? inv_w_spacing[type[i] * ntp1 + type[j]] : 0.0;
       pair_interaction<Cartesian, TERMS, Viscosity, K>(kern, visc, a, side<T::AVERAGE>(j), del, rsq,
                                                        1.0, art, art_power, r);
-      counti += 1.0;
-      support_count[j] += 1.0;
-      if (r.compression > mui) mui = r.compression;
-      if (r.compression > mu_max[j]) mu_max[j] = r.compression;
-
       const double mj = rmass ? rmass[j] : mass[type[j]];
-      const double mm = mi * mj;
-      const double fx = mm * r.acc[0], fy = mm * r.acc[1], fz = mm * r.acc[2];
-      fxi += fx;
-      fyi += fy;
-      fzi += fz;
-      drhoi += mj * r.vdotg;
-      dei += mj * r.ework;
-      // (v_j - v_i) x grad_i W weighted by the neighbour's mass, and (x_j - x_i) x grad_i W,
-      // the moment matrix of the gradient correction
-      if (T::STRENGTH) subtract_outer<3>(Li, T::AVERAGE ? mj / density[j] : mj, r.dv, r.g);
-      if (T::CORRECTION) subtract_outer<3>(Mi, mj, del, r.g);
-      if (T::XSPH)
-        for (int k = 0; k < 3; k++) xsi[k] -= mj * r.wx * r.dv[k];
-
-      if (newton_pair || j < nlocal) {
-        // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-        drho[j] += mi * r.vdotg;
-        denergy[j] += mi * r.ework;
-        if (T::STRENGTH) subtract_outer<3>(vgrad[j], lwi, r.dv, r.g);
-        if (T::CORRECTION) subtract_outer<3>(kmat[j], mi, del, r.g);
-        if (T::XSPH)
-          for (int k = 0; k < 3; k++) xsph[j][k] += mi * r.wx * r.dv[k];
-      }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, del[0], del[1], del[2]);
+      double fi[3];
+      acc.add(own_sums(j), newton_pair || j < nlocal, mj, T::AVERAGE ? mj / density[j] : mj, del,
+              r, fi);
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fi[0], fi[1], fi[2], del[0], del[1], del[2]);
     }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    f[i][2] += fzi;
-    drho[i] += drhoi;
-    denergy[i] += dei;
-    support_count[i] += counti;
-    if (T::STRENGTH)
-      for (int k = 0; k < 9; k++) vgrad[i][k] += Li[k];
-    if (T::XSPH)
-      for (int k = 0; k < 3; k++) xsph[i][k] += xsi[k];
-    if (T::CORRECTION)
-      for (int k = 0; k < 9; k++) kmat[i][k] += Mi[k];
-    mu_max[i] = mui;
+    acc.finish(own_sums(i));
   }
+}
+
+// the sums of atom i in the arrays of the pair style
+AtomSums PairSPHExlo::own_sums(int i) const
+{
+  return {atom->f[i], &drho[i], &denergy[i], &support_count[i], &mu_max[i], vgrad[i], xsph[i],
+          correction ? kmat[i] : nullptr};
 }
 
 /* ----------------------------------------------------------------------

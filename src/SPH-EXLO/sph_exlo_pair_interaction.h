@@ -196,6 +196,84 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
   if constexpr (T::XSPH) r.wx = kern.w_as<K>(dist) * 2.0 / (a.d + b.d);
 }
 
+
+// where a pair loop adds the sums of one atom: force, continuity and energy rates, number
+// of interactions, largest compression, and the velocity-gradient, XSPH and
+// moment-matrix sums (nullptr where the term is off)
+struct AtomSums {
+  double *f, *drho, *de, *count, *mu, *L, *xsph, *kmat;
+};
+
+// the sums of atom i over its pairs, held in registers, and what one pair (i, j) adds to
+// both atoms: the accumulation of the scalar and of the vector pair loop, so that both
+// add the same products in the order of the neighbour list
+template <int TERMS> struct PairAccumulator {
+  using T = TermSet<TERMS>;
+  double mi, lwi;    // mass of i and its weight in L_j (m_i, or m_i/rho_i in the average form)
+  double f[3] = {0.0, 0.0, 0.0};
+  double drho = 0.0, de = 0.0, count = 0.0, mu;
+  double L[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double xs[3] = {0.0, 0.0, 0.0};
+  double M[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+
+  PairAccumulator(double mass_i, double weight_i, double mu_i) : mi(mass_i), lwi(weight_i), mu(mu_i) {}
+
+  // the pair with j (mass mj, weight lwj in L_i); j gets its share only with to_j. The
+  // force on i is returned in fi (for a per-pair tally).
+  inline void add(const AtomSums &j, bool to_j, double mj, double lwj, const double *del,
+                  const PairRates &r, double *fi)
+  {
+    count += 1.0;
+    *j.count += 1.0;
+    if (r.compression > mu) mu = r.compression;
+    if (r.compression > *j.mu) *j.mu = r.compression;
+    const double mm = mi * mj;
+    const double fx = mm * r.acc[0], fy = mm * r.acc[1], fz = mm * r.acc[2];
+    f[0] += fx;
+    f[1] += fy;
+    f[2] += fz;
+    drho += mj * r.vdotg;
+    de += mj * r.ework;
+    // (v_j - v_i) x grad_i W weighted by the neighbour, and (x_j - x_i) x grad_i W, the
+    // moment matrix of the gradient correction
+    if (T::STRENGTH) subtract_outer<3>(L, lwj, r.dv, r.g);
+    if (T::CORRECTION) subtract_outer<3>(M, mj, del, r.g);
+    if (T::XSPH)
+      for (int k = 0; k < 3; k++) xs[k] -= mj * r.wx * r.dv[k];
+    if (to_j) {
+      // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
+      j.f[0] -= fx;
+      j.f[1] -= fy;
+      j.f[2] -= fz;
+      *j.drho += mi * r.vdotg;
+      *j.de += mi * r.ework;
+      if (T::STRENGTH) subtract_outer<3>(j.L, lwi, r.dv, r.g);
+      if (T::CORRECTION) subtract_outer<3>(j.kmat, mi, del, r.g);
+      if (T::XSPH)
+        for (int k = 0; k < 3; k++) j.xsph[k] += mi * r.wx * r.dv[k];
+    }
+    fi[0] = fx;
+    fi[1] = fy;
+    fi[2] = fz;
+  }
+
+  // the sums of i added to its own
+  inline void finish(const AtomSums &i) const
+  {
+    for (int k = 0; k < 3; k++) i.f[k] += f[k];
+    *i.drho += drho;
+    *i.de += de;
+    *i.count += count;
+    if (T::STRENGTH)
+      for (int k = 0; k < 9; k++) i.L[k] += L[k];
+    if (T::XSPH)
+      for (int k = 0; k < 3; k++) i.xsph[k] += xs[k];
+    if (T::CORRECTION)
+      for (int k = 0; k < 9; k++) i.kmat[k] += M[k];
+    *i.mu = mu;
+  }
+};
+
 }    // namespace SPHExlo_NS
 
 #endif

@@ -27,3 +27,32 @@ def sph(lmp, dx, dim, h, materials, pair_options="", fix_options="cfl 0.3"):
     lmp.command(f"pair_coeff * * {IRON} {materials}")
     lmp.command(f"fix int all sph/exlo {fix_options}")
     lmp.command("compute s all sph/exlo/atom rho p e sxx syy szz sxy sxz syz seqv epsp")
+
+
+def two_blocks(pair_options="", fix_options="", velocity="-200.0 0 0"):
+    """Input text of a plastic collision of two Armco iron blocks (2 x 360 particles, 1 mm
+    spacing), block b moving at `velocity` (m/s); the fix store/state *site* keeps the
+    initial lattice site of every atom, to match atoms across runs whose atom IDs differ
+    (create_atoms numbers them by domain decomposition)."""
+    return f"""
+units           si
+dimension       3
+boundary        s s s
+atom_style      atomic
+atom_modify     map array
+lattice         sc 1.0e-3
+region          box block -1 26 -1 6 -1 6
+create_box      1 box
+region          a block 0 9.5 0 5 0 5
+region          b block 12 21.5 0 5 0 5
+create_atoms    1 region a
+create_atoms    1 region b
+group           b region b
+mass            1 7.85e-6
+neighbor        2.0e-4 bin
+pair_style      sph/exlo 1.2e-3 {pair_options}
+pair_coeff      * * {IRON} ArmcoIron
+fix             int all sph/exlo cfl 0.3 {fix_options}
+velocity        b set {velocity} units box
+fix             site all store/state 0 x y z
+"""

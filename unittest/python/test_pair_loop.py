@@ -13,40 +13,26 @@ import os
 import numpy as np
 import pytest
 
-from conftest import IRON, REPO, read_dump, run_lmp
+from conftest import REPO, read_dump, run_lmp
+from scenes import two_blocks
 
 from sphexlo import launch
 
-# two Armco iron blocks colliding at 200 m/s next to a wall of mirror particles: migration,
-# re-neighbouring, plasticity, wall mirrors and compression in one short run
-SCENE = f"""
-PACKAGE
-units           si
-dimension       3
-boundary        s s s
-atom_style      atomic
-atom_modify     map array
-lattice         sc 1.0e-3
-region          box block -1 26 -1 6 -1 6
-create_box      1 box
-region          a block 0 9.5 0 5 0 5
-region          b block 12 21.5 0 5 0 5
-create_atoms    1 region a
-create_atoms    1 region b
-group           b region b
-mass            1 7.85e-6
-neighbor        2.0e-4 bin
-pair_style      sph/exlo 1.2e-3 PAIR_OPTIONS
-pair_coeff      * * {IRON} ArmcoIron
-fix             int all sph/exlo cfl 0.3 FIX_OPTIONS
+# the two-block collision of the parallel tests, next to a wall of mirror particles:
+# migration, re-neighbouring, plasticity, wall mirrors and compression in one short run
+RUN = """
 fix             w all wall/sph/exlo ylo -0.5e-3
-velocity        b set -200.0 -20.0 0 units box
-fix             site all store/state 0 x y z
 run             100
-dump            d all custom 1 ${{out}} id f_site[1] f_site[2] f_site[3] x y z vx vy vz f_int[1] f_int[2] f_int[3] f_int[4] f_int[5] f_int[6] f_int[7] f_int[8] f_int[9]
+dump            d all custom 1 ${out} id f_site[1] f_site[2] f_site[3] x y z vx vy vz f_int[1] f_int[2] f_int[3] f_int[4] f_int[5] f_int[6] f_int[7] f_int[8] f_int[9]
 dump_modify     d sort id format float %.17g
 run             0
 """
+
+
+def scene_text(pair_options, fix_options="", package=""):
+    return package + "\n" + two_blocks(pair_options, fix_options, "-200.0 -20.0 0") + RUN
+
+
 COLUMNS = ["x", "y", "z", "vx", "vy", "vz"] + [f"f_int[{k}]" for k in range(1, 10)]
 
 # every set of pair terms the loop is specialised on, each viscosity model and kernel
@@ -80,8 +66,7 @@ def max_relative_difference(a, b):
 
 def run_scene(tmp_path, name, pair_options, fix_options="", package="", nprocs=1):
     script = tmp_path / f"in.{name}"
-    script.write_text(SCENE.replace("PAIR_OPTIONS", pair_options).replace("FIX_OPTIONS", fix_options)
-                      .replace("PACKAGE", package))
+    script.write_text(scene_text(pair_options, fix_options, package))
     out = tmp_path / f"{name}.dump"
     run_lmp(str(script), nprocs, {"out": out}, cwd=tmp_path)
     return by_site(read_dump(out))
@@ -137,8 +122,7 @@ def test_ranks_and_threads_agree_on_taylor(tmp_path):
 
 def test_unknown_loop_is_an_error(tmp_path):
     script = tmp_path / "in.bad"
-    script.write_text(SCENE.replace("PAIR_OPTIONS", "loop fast").replace("FIX_OPTIONS", "")
-                      .replace("PACKAGE", ""))
+    script.write_text(scene_text("loop fast"))
     with pytest.raises(RuntimeError) as error:
         run_lmp(str(script), 1, {"out": tmp_path / "bad.dump"}, cwd=tmp_path)
     assert "pair_style sph/exlo" in str(error.value) and "loop" in str(error.value)

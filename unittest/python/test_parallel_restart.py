@@ -11,31 +11,8 @@ import numpy as np
 import pytest
 
 from conftest import IRON, read_dump, run_lmp
+from scenes import two_blocks
 
-SCENE = f"""
-units           si
-dimension       3
-boundary        s s s
-atom_style      atomic
-atom_modify     map array
-lattice         sc 1.0e-3
-region          box block -1 26 -1 6 -1 6
-create_box      1 box
-region          a block 0 9.5 0 5 0 5
-region          b block 12 21.5 0 5 0 5
-create_atoms    1 region a
-create_atoms    1 region b
-group           b region b
-mass            1 7.85e-6
-neighbor        2.0e-4 bin
-pair_style      sph/exlo 1.2e-3 PAIR_OPTIONS
-pair_coeff      * * {IRON} ArmcoIron
-fix             int all sph/exlo cfl 0.3
-velocity        b set -200.0 0 0 units box
-# atom IDs from create_atoms depend on the domain decomposition: match atoms across
-# runs by their initial lattice site instead
-fix             site all store/state 0 x y z
-"""
 
 STATE = "id f_site[1] f_site[2] f_site[3] x y z vx vy vz f_int[1] f_int[2] f_int[3] f_int[4] f_int[5] f_int[6] f_int[7] f_int[8] f_int[9]"
 COLUMNS = STATE.split()[4:]
@@ -60,7 +37,7 @@ VISCOSITIES = ["monaghan", "limited", "balsara"]
 
 
 def scene(viscosity):
-    return SCENE.replace("PAIR_OPTIONS", f"viscosity {viscosity}")
+    return two_blocks(f"viscosity {viscosity}")
 
 
 def max_relative_difference(a, b):
