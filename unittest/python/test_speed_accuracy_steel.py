@@ -55,7 +55,7 @@ def test_tolerance_bounds():
     assert sa.within(row("a", 8, 1.0, 26.52 * 0.99, 20.0), "L")
     assert not sa.within(row("a", 8, 1.0, 26.52 * 0.9899, 11.18), "L")
     # the length criterion uses the scaled length: raw L within 1 %, scaled not
-    assert not sa.within(row("a", 4, 1.0, 26.52 * 1.005, 11.18, length0=32.8), "L")
+    assert not sa.within(row("a", 4, 1.0, 26.52 * 0.995, 11.18, length0=32.8), "L")
 
 
 def synthetic():
