@@ -141,3 +141,17 @@ def test_smoke_machdyn_steel_input(tmp_path, method):
     assert v["particles"] == 240 and v["simulated"] == 480 and v["below_plane"] == 0
     assert v["length0_mm"] == pytest.approx(32.0) and 80.0 <= v["time_us"] < 80.2
     assert 20.0 < v["length_mm"] < 32.0 and 6.4 < v["diameter_mm"] < v["rmax_mm"]
+
+
+def test_smoke_tlsph_johnson_cook_has_no_thermal_softening(tmp_path):
+    """The label "JC without thermal softening" of the tlsph case: MACHDYN reads T0,
+    Tmelt and m but leaves the thermal factor out, so a melting point of 400 K (just
+    above room temperature) and m = 0.2, which would soften the steel strongly, give
+    the same result to the last printed digit. If a LAMMPS version adds the factor, this
+    fails and the labels of the benchmark must change."""
+    path = os.path.join(REPO, "examples", "taylor-steel", "in.taylor-steel-3d.machdyn")
+    lines = []
+    for extra in ({}, {"jcTm": 400.0, "jcm": 0.2}):
+        out = run_lmp(path, variables=dict({"method": "tlsph", "across": 2}, **extra), cwd=tmp_path)
+        lines.append([l for l in out.splitlines() if l.startswith("TAYLOR ")][-1])
+    assert lines[0] == lines[1]
