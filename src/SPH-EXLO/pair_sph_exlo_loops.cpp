@@ -429,6 +429,7 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
   for (const auto &wall : walls) {
     // the mirror of particle j, as seen by particle i
     auto interact = [&](int i, int j) {
+      if (!wall.has_mirror(pressure[j], &state[j][State::S], v[j])) return;
       double xm[3];
       wall.mirror_position(x[j], xm);
       const double del[3] = {x[i][0] - xm[0], x[i][1] - xm[1], x[i][2] - xm[2]};
@@ -455,7 +456,6 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
       const double mi = mass_of(i), mj = mass_of(j);
       const double mm = mi * mj;
       const double fm[3] = {mm * r.acc[0], mm * r.acc[1], mm * r.acc[2]};
-      if (wall.pulls(fm)) return;    // a contact wall: the pair is not formed
       for (int d = 0; d < 3; d++) f[i][d] += fm[d];
       wall.tally(i, fm);
       drho[i] += mj * r.vdotg;

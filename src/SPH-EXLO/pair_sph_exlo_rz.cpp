@@ -329,7 +329,7 @@ void PairSPHExloRZ::real_pairs_rz(const Viscosity &visc)
    continued as an odd function: m' (B_a + B'_b) with m' = sign m_b and
    B'_b = sign R B_b R / (rho eta), i.e. the image's own bracket keeps the
    positive weight m_b and the one of a changes sign with m'. A contact wall
-   forms no pair whose normal force would pull ia towards it.
+   has no mirror for j when its material is in normal tension moving off it.
 ------------------------------------------------------------------------- */
 
 template <KernelType K, int TERMS, class Viscosity>
@@ -353,6 +353,7 @@ void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, const Viscosity &
   Bm[XY] = sigma_rho2[j][XY];
   if (img.wall) {
     const MirrorPlane &w = *img.wall;
+    if (!w.has_mirror(pressure[j], &state[j][State::S], v[j])) return;
     xm[1] = 2.0 * w.position - xm[1];
     vm[1] = 2.0 * w.velocity - vm[1];
     if (w.noslip) vm[0] = -vm[0];
@@ -378,21 +379,21 @@ void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, const Viscosity &
   const double del[3] = {x[ia][0] - xm[0], x[ia][1] - xm[1], 0.0};
   const double rsq = del[0] * del[0] + del[1] * del[1];
   if (rsq >= 4.0 * kern.h * kern.h) return;
+  support_count[ia] += 1.0;
   const PairSide b = {xm, vm, eta[j], csound[j], Bm, 0.0, nullptr, Lm};
   PairRates r;
   pair_interaction<Axisymmetric, TERMS, Viscosity, K>(kern, visc, side_rz(ia), b, del, rsq, sign,
                                                       0.0, 0, r);
+  if (r.compression > mu_max[ia]) mu_max[ia] = r.compression;
   const double mb = atom->rmass[j];
   const double fx = atom->rmass[ia] * mb * r.acc[0], fy = atom->rmass[ia] * mb * r.acc[1];
-  const double fm[3] = {fx, fy, 0.0};
-  // a contact wall pushes but never pulls (sph_exlo_mirror.h): the pair is not formed
-  if (img.wall && img.wall->pulls(fm)) return;
-  support_count[ia] += 1.0;
-  if (r.compression > mu_max[ia]) mu_max[ia] = r.compression;
   double **f = atom->f;
   f[ia][0] += fx;
   f[ia][1] += fy;
-  if (img.wall) img.wall->tally(ia, fm);
+  if (img.wall) {
+    const double fm[3] = {fx, fy, 0.0};
+    img.wall->tally(ia, fm);
+  }
   denergy[ia] += mb * 0.5 * r.pi * r.vdotg;    // r.ework, in this loop's order
   subtract_outer<2>(vgrad[ia], sign * mb, r.dv, r.g);
   kappa[ia] += mb * r.g[0] * (sign / eta[ia] - 1.0 / eta[j]);

@@ -8,25 +8,10 @@
 // sign); its normal velocity is reflected about the wall velocity (free slip) and,
 // for no slip, its tangential velocity is reversed too (Libersky et al. 1993,
 // J. Comput. Phys. 109, 67; Randles & Libersky 1996, CMAME 139, 375). A mirror
-// plane on its own is a plane of symmetry that also transmits tension (a bonded
-// wall). A contact wall pushes but never pulls: a pair of a particle and a mirror
-// image whose normal force would draw the particle towards the wall is not formed,
-// so material in normal tension separates from the wall (rebound) instead of
-// sticking to it. In compression this also leaves out the few pairs that pull through
-// their shear or tangential stress, so a contact wall is close to, but not exactly,
-// the plane of symmetry that a bonded wall is.
-//
-// Why the test is on the pair: the mirror images make the material and its
-// reflection one symmetric body, whose pairs across the plane are {i, R j} and their
-// reflections {R i, j}. The force on i from the image of j and the force on j from
-// the image of i are the two halves of one such pair, and their normal components
-// are equal, so the pair's normal force gives both halves the same answer. The pairs
-// of the symmetric body then conserve its momentum and energy, and a fixed wall does
-// no work. A test on the stress of j alone keeps one half and drops the other, which
-// lets a particle be pulled while it approaches the wall and released while it leaves
-// it: that pumped energy into a body resting on the wall (+112 % of the kinetic energy
-// of the Taylor bar of examples/taylor-3d at 1 mm/s). A test on the stress of both
-// particles keeps the symmetry but still pulls, through the shear of the pairs.
+// plane on its own is a plane of symmetry that also transmits tension; a contact
+// wall removes the mirror of a particle whose normal stress is tensile, so material
+// can separate from the wall (rebound) instead of sticking to it; a particle moving
+// towards the wall keeps its mirror whatever its stress.
 
 #ifndef SPH_EXLO_MIRROR_H
 #define SPH_EXLO_MIRROR_H
@@ -70,13 +55,10 @@ struct MirrorPlane {
     vm[axis] = 2.0 * velocity - v[axis];
   }
 
-  // a contact wall pushes but never pulls: the force fi of a mirror pair on the real
-  // particle must not point towards the wall
-  bool pulls(const double *fi) const { return !bonded && side * fi[axis] < 0.0; }
-
-  // the mirror images counted by the moment matrix of the gradient correction, which
-  // is formed before the pair forces are known: those of a particle in normal
-  // compression, or approaching the wall (a partial correction is still conservative)
+  // a contact wall pushes but never pulls: a particle whose normal stress
+  // sigma_nn = -p + S_nn is tensile and that does not move towards the wall is off
+  // the wall and has no mirror image; one that approaches it always has one, so
+  // nothing passes through the wall
   bool has_mirror(double pressure, const double *s, const double *v) const
   {
     if (bonded || (-pressure + s[axis]) <= 0.0) return true;

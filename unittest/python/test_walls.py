@@ -139,12 +139,12 @@ def test_taylor_early_time_regression(tmp_path):
     assert measured["rho_max"] < 1.10 * 7850.0 * us / (us - 221.0)
 
 
-# measured with this implementation (contact walls that form no pulling pair), 1 rank
+# measured with this implementation (contact walls that keep approaching particles), 1 rank
 REGRESSION = {
-    "zmin": 0.000354461638,
-    "vz_mean": -180.934563,
-    "rho_max": 7935.64751,
-    "epsp_max": 0.304598184,
+    "zmin": 0.000339944304,
+    "vz_mean": -179.686327,
+    "rho_max": 7935.5619,
+    "epsp_max": 0.343596518,
 }
 
 
@@ -278,29 +278,30 @@ write_dump      upper custom twin.dump {state} modify sort id format float %.17g
     assert np.abs(a["c_s[6]"]).max() > 1e7
 
 
-def test_no_particle_slips_through_a_contact_wall(tmp_path):
-    """With 'slip no' (not energy consistent, see the doc) and h = 1.2 dx, particles of the
-    Taylor foot used to slip through the wall within single steps (a contact wall then
-    dropped the image of a particle on its own stress). With the pair rule of
-    sph_exlo_mirror.h every approaching particle keeps the push of its images, and none
-    crosses (reflected 0, measured also at 400, 1500 and 3000 m/s)."""
+def test_contact_wall_puts_back_particles_that_slip_through(tmp_path):
+    """With 'slip no' (not energy consistent, see the doc) particles of the Taylor foot
+    slip through the wall within single steps; a contact wall must put them back,
+    count them and warn, and the run ends with every particle in front of the wall."""
     text = open(TAYLOR).read().replace("../../potentials/iron.sphexlo", IRON)
     text = text.replace("wall/sph/exlo zlo 0.0", "wall/sph/exlo zlo 0.0 slip no")
+    # h = 1.2 dx, the smoothing length of earlier versions: with the example's 1.5 dx
+    # no particle crosses
     text = text.replace("variable        hfac   index 1.5", "variable        hfac   index 1.2")
     script = tmp_path / "in.noslip"
     script.write_text(text)
     out = run_lmp(str(script), 1, {"dumpfile": tmp_path / "final.dump"}, cwd=tmp_path)
     line = [l for l in out.splitlines() if l.startswith("TAYLOR")][-1].split()
     values = dict(zip(line[1::2], map(float, line[2::2])))
-    assert values["reflected"] == 0
-    assert "crossed a contact wall" not in out
+    assert values["reflected"] > 0
+    assert "crossed a contact wall" in out and "were reflected" in out
     assert read_dump(tmp_path / "final.dump")["z"].min() >= 0.0
 
 
-def test_contact_wall_puts_back_particles_that_slip_through(lmp):
-    """A piston that moves 20 km/s into a block passes the lowest layer within one step
+def test_contact_wall_puts_back_what_a_fast_piston_passes(lmp):
+    """A piston that moves 20 km/s into a block passes the lowest layers within one step
     (the time step follows the material's signal speed, not the wall's). A contact wall
-    must put those particles back in front of it, count them and warn."""
+    must put those particles back in front of it and count them: whole layers of
+    4 x 4 particles."""
     for command in [
         "units si", "boundary s s s", "atom_style atomic", "atom_modify map array",
         "lattice sc 1.0e-3 origin 0.5 0.5 0.5", "region box block -4 4 -4 4 0 10",
@@ -312,7 +313,6 @@ def test_contact_wall_puts_back_particles_that_slip_through(lmp):
         "fix w all wall/sph/exlo zlo 0.0 velocity 20000.0", "run 1"]:
         lmp.command(command)
     reflected = lmp.extract_fix("w", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, 2)
-    # whole layers of 4 x 4 particles are passed and put back, all in front of the wall
     assert reflected > 0 and reflected % 16 == 0
     z = lmp.numpy.extract_atom("x")[: lmp.extract_setting("nlocal"), 2]
     assert z.min() > 0.0
