@@ -625,6 +625,15 @@ void PairSPHExlo::sum_density()
   comm->forward_comm(this);
 }
 
+// whether `wall` holds each local and ghost atom (sph_exlo_mirror.h)
+void PairSPHExlo::find_held(const MirrorPlane &wall)
+{
+  const int nall = atom->nlocal + atom->nghost;
+  wall_holds.resize(nall);
+  double **v = atom->v;
+  for (int k = 0; k < nall; k++) wall_holds[k] = wall.holds(pressure[k], &state[k][State::S], v[k]);
+}
+
 // a bound of the spectral norm of a 3x3 matrix, sqrt(|K|_1 |K|_inf) >= |K|_2, exact for
 // a diagonal one
 double PairSPHExlo::correction_norm(const double *K)
@@ -651,7 +660,6 @@ double PairSPHExlo::correction_norm(const double *K)
 void PairSPHExlo::correction_matrices()
 {
   double **x = atom->x;
-  double **v = atom->v;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double support = kern.support();
@@ -680,8 +688,9 @@ void PairSPHExlo::correction_matrices()
   }
   // the mirrors of the walls, as mirror_pairs sees them: the image of j acts on i
   for (const auto &wall : walls) {
+    find_held(wall);
     auto image = [&](int i, int j) {
-      if (!wall.has_mirror(pressure[j], &state[j][State::S], v[j])) return;
+      if (!wall_holds[i] || !wall_holds[j]) return;
       double xm[3];
       wall.mirror_position(x[j], xm);
       const double del[3] = {x[i][0] - xm[0], x[i][1] - xm[1], x[i][2] - xm[2]};

@@ -118,6 +118,10 @@ class PairSPHExlo : public Pair {
 
   std::vector<SPHExlo_NS::MirrorSource *> mirror_sources;
   std::vector<SPHExlo_NS::MirrorPlane> walls;    // refreshed before every evaluation
+  // per local and ghost atom: whether the wall of the current loop holds it
+  // (MirrorPlane::holds); a pair with an image is formed when the wall holds both
+  std::vector<char> wall_holds;
+  void find_held(const SPHExlo_NS::MirrorPlane &wall);
 
   int term_flags() const;
   int reverse_size() const;

@@ -427,9 +427,10 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
   const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
 
   for (const auto &wall : walls) {
-    // the mirror of particle j, as seen by particle i
+    find_held(wall);
+    // the image of particle j, as seen by particle i: formed when the wall holds both
     auto interact = [&](int i, int j) {
-      if (!wall.has_mirror(pressure[j], &state[j][State::S], v[j])) return;
+      if (!wall_holds[i] || !wall_holds[j]) return;
       double xm[3];
       wall.mirror_position(x[j], xm);
       const double del[3] = {x[i][0] - xm[0], x[i][1] - xm[1], x[i][2] - xm[2]};

@@ -329,7 +329,7 @@ void PairSPHExloRZ::real_pairs_rz(const Viscosity &visc)
    continued as an odd function: m' (B_a + B'_b) with m' = sign m_b and
    B'_b = sign R B_b R / (rho eta), i.e. the image's own bracket keeps the
    positive weight m_b and the one of a changes sign with m'. A contact wall
-   has no mirror for j when its material is in normal tension moving off it.
+   forms the pair with the image only when it holds both ia and j.
 ------------------------------------------------------------------------- */
 
 template <KernelType K, int TERMS, class Viscosity>
@@ -353,7 +353,10 @@ void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, const Viscosity &
   Bm[XY] = sigma_rho2[j][XY];
   if (img.wall) {
     const MirrorPlane &w = *img.wall;
-    if (!w.has_mirror(pressure[j], &state[j][State::S], v[j])) return;
+    // formed when the wall holds both particles (sph_exlo_mirror.h)
+    if (!w.holds(pressure[j], &state[j][State::S], v[j]) ||
+        !w.holds(pressure[ia], &state[ia][State::S], v[ia]))
+      return;
     xm[1] = 2.0 * w.position - xm[1];
     vm[1] = 2.0 * w.velocity - vm[1];
     if (w.noslip) vm[0] = -vm[0];

@@ -8,10 +8,21 @@
 // sign); its normal velocity is reflected about the wall velocity (free slip) and,
 // for no slip, its tangential velocity is reversed too (Libersky et al. 1993,
 // J. Comput. Phys. 109, 67; Randles & Libersky 1996, CMAME 139, 375). A mirror
-// plane on its own is a plane of symmetry that also transmits tension; a contact
-// wall removes the mirror of a particle whose normal stress is tensile, so material
-// can separate from the wall (rebound) instead of sticking to it; a particle moving
-// towards the wall keeps its mirror whatever its stress.
+// plane on its own is a plane of symmetry that also transmits tension (a bonded
+// wall). A contact wall holds a particle that is in normal compression or moves
+// towards it, and lets go of one in normal tension that does not (rebound): the
+// pair of a particle i and the image of a particle j is formed only when the wall
+// holds both i and j.
+//
+// Why both: the mirror images make the material and its reflection one symmetric
+// body, whose pairs across the plane are {i, R j} and their reflections {R i, j}. The
+// force on i from the image of j and the force on j from the image of i are the two
+// halves of one such pair, so they must be formed or dropped together; then the pairs
+// of the symmetric body conserve its momentum and energy, and a fixed wall does no
+// work. A rule that read only the particle being mirrored kept one half of a pair and
+// dropped the other; it pulled particles towards the wall and pumped energy into a
+// body resting on it (+458 % of the kinetic energy of the Taylor bar of
+// examples/taylor-3d at 1 mm/s, with a wall load down to -4 times its first value).
 
 #ifndef SPH_EXLO_MIRROR_H
 #define SPH_EXLO_MIRROR_H
@@ -55,11 +66,11 @@ struct MirrorPlane {
     vm[axis] = 2.0 * velocity - v[axis];
   }
 
-  // a contact wall pushes but never pulls: a particle whose normal stress
-  // sigma_nn = -p + S_nn is tensile and that does not move towards the wall is off
-  // the wall and has no mirror image; one that approaches it always has one, so
-  // nothing passes through the wall
-  bool has_mirror(double pressure, const double *s, const double *v) const
+  // whether the wall holds a particle: always for a bonded wall; for a contact wall
+  // when its normal stress sigma_nn = -p + S_nn is compressive or it moves towards
+  // the wall (so nothing passes through). A pair with an image is formed only when
+  // the wall holds both of its particles.
+  bool holds(double pressure, const double *s, const double *v) const
   {
     if (bonded || (-pressure + s[axis]) <= 0.0) return true;
     return side * (v[axis] - velocity) < 0.0;

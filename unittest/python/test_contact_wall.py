@@ -1,28 +1,27 @@
-"""A contact wall must never pull, and a body resting on it must keep its energy
-(issue 23, item 6): not reached, so these tests are expected to fail.
+"""A contact wall never pulls, and a body resting on it keeps its energy (issue 23,
+item 6).
 
-With the contact rule of sph_exlo_mirror.h (the image of a particle j is dropped when j
-is in normal tension and does not approach the wall, for every pair it enters) the
-Taylor bar of examples/taylor-3d at 1 mm/s ends with an energy balance of +112 %
-(refine 1) and a negative wall load. The images make the material and its reflection
-one symmetric body; the force on i from the image of j and the force on j from the
-image of i are the two halves of one pair of that body, and the rule, which reads the
-stress of one particle, keeps one half and drops the other. Measured with rules that
-treat both halves alike (refine 1 unless noted):
+The images of fix wall/sph/exlo make the material and its reflection one symmetric
+body. The force on i from the image of j and the force on j from the image of i are the
+two halves of one pair of that body, and a contact wall now forms both or neither: the
+pair is formed when the wall holds both particles (normal compression, or moving
+towards the wall; sph_exlo_mirror.h). The earlier rule read only the particle being
+mirrored and kept one half without the other: the Taylor bar of examples/taylor-3d at
+1 mm/s then ended with an energy balance of +458 % (refine 1; +209 % at refine 0.5) and
+a wall load down to -5.8 N against 1.5 N at the start. Now +0.38 % and +0.26 %, and the
+load is never negative; the Taylor run at 221 m/s is unchanged (footprint 15.710 mm
+against 15.711 mm).
 
-* a pair is formed unless its normal force pulls i towards the wall: +0.47 % at 1 mm/s
-  (+0.25 % at refine 0.5), the load never negative, the Taylor bar at 221 m/s +0.02 %;
-  but particles of the second layer close up on each other, to 0.03 h (0.11 h with
-  the present rule), and a restart of the bar stops at the coincidence guard;
-* formed when both particles are in normal compression, else only if it pushes:
-  +0.50 %, a load down to -0.7 % of the first, and the same closing-up (0.04 h);
-* formed when either is in compression, else only if it pushes: no closing-up, but
-  +1.2 % (+7.5 % at refine 0.5) and a load down to -7 % (-80 %).
-
-A rule that keeps the pairs continuous in force (the first) conserves the energy; the
-pairs it drops carry the shear of the compressed face, and the layer above loses its
-support. The next step is a contact force that goes to zero smoothly (a penalty on the
-gap, or the images' stress clipped to compression) instead of a switch."""
+Rules measured beside it (refine 1, 1 mm/s unless noted; the closest approach of two
+particles of the Taylor bar at 221 m/s, 0.10 h with the rule above):
+* formed unless its normal force pulls: +0.47 %, never pulling, but the compressed
+  face closes up to 0.03 h and the footprint moves to 15.87 mm;
+* formed when both are in compression, else when it pushes: +0.50 %, a load down to
+  -0.1 % of the first, the same closing-up (0.03 h);
+* formed when both are in compression, else when both are held and it pushes: +0.38 %,
+  never pulling, also at 221 m/s, but a closing-up to 0.06 h and a footprint of 15.92 mm;
+* formed when both are in compression only: 680 particles put back at 221 m/s;
+* formed when either particle is held: +7.6 % and a load down to -2.1 N."""
 
 import os
 import re
@@ -54,15 +53,34 @@ def taylor_never_pulling(tmp_path, speed, refine):
     return {key: float(value) for key, value in zip(words[::2], words[1::2])}
 
 
-@pytest.mark.xfail(strict=True, reason="not reached: the contact rule keeps one half of a "
-                   "pair of the body and its image and drops the other (module docstring)")
-@pytest.mark.parametrize("speed, refine", [(0.001, 1), (0.001, 0.5), (0.1, 0.5), (221.0, 0.5)])
+@pytest.mark.parametrize("speed, refine", [
+    (0.001, 1), (0.001, 0.5), (0.1, 0.5),
+    pytest.param(221.0, 0.5, marks=pytest.mark.xfail(
+        strict=True, reason="not reached: at 221 m/s the wall load is negative at 7 of the "
+        "first 30 steps, down to -25 % of its peak (step 18): particles in normal tension that "
+        "still approach the wall are held, and pull. Holding them only while their pair pushes "
+        "removes this, but the compressed face then closes up to 0.06 h (module docstring)"))])
 def test_taylor_bar_on_a_contact_wall_keeps_its_energy_and_is_never_pulled(tmp_path, speed, refine):
     """Energy balance within 0.5 % of the impact's kinetic energy (the bound of the
     Taylor runs) at every speed, down to 1 mm/s where the bar barely compresses and any
-    work of the wall shows. The wall load is never negative (fix halt stops the run
-    otherwise)."""
+    work of the wall shows (measured +0.38 % at refine 1, +0.26 % at refine 0.5). The wall
+    load is never negative (fix halt stops the run otherwise)."""
     values = taylor_never_pulling(tmp_path, speed, refine)
     print(values)
+    assert abs(values["balance"]) < 0.005
+    assert values["reflected"] == 0
+
+
+def test_taylor_impact_keeps_its_energy_on_a_contact_wall(tmp_path):
+    """The impact at 221 m/s (refine 0.5) without the load guard: energy balance within
+    0.5 % (measured +0.05 %) and no particle put back."""
+    with open(os.path.join(EXAMPLE, "in.taylor3d")) as f:
+        script = tmp_path / "in.taylor3d"
+        script.write_text(f.read())
+    out = run_lmp(str(script), variables={"refine": 0.5, "dumpfile": tmp_path / "d"},
+                  cwd=EXAMPLE)
+    line = next(line for line in out.splitlines() if line.startswith("TAYLOR "))
+    words = line.split()[1:]
+    values = {key: float(value) for key, value in zip(words[::2], words[1::2])}
     assert abs(values["balance"]) < 0.005
     assert values["reflected"] == 0
