@@ -85,8 +85,8 @@ PairSPHExloRZ::~PairSPHExloRZ()
 
 /* ----------------------------------------------------------------------
    pair_style sph/exlo/rz h keyword value ...
-   the keywords kernel, alpha, beta, eta of sph/exlo, plus hoop exact|kernel and
-   axis_dt yes|no
+   the keywords kernel, viscosity, alpha, beta, eta, tension and isolated of
+   sph/exlo, plus hoop exact|kernel and axis_dt yes|no
 ------------------------------------------------------------------------- */
 
 void PairSPHExloRZ::settings(int narg, char **arg)

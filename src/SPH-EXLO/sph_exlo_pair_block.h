@@ -41,7 +41,7 @@ enum BlockColumn {
 // a block holds up to SIZE neighbours; an atom with more in its list takes several. The
 // size is fixed at compile time, so that the address of a column entry is a constant
 // offset: one instruction per load or store, with no registers spent on column pointers.
-// 64 neighbours of 19 columns are 10 kB, within the first-level data cache.
+// 64 neighbours of 18 columns (BLOCK_COLUMNS) are 9 kB, within the first-level data cache.
 class NeighbourBlock {
  public:
   static constexpr int SIZE = 64;
