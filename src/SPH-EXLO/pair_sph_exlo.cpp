@@ -1051,6 +1051,11 @@ void *PairSPHExlo::extract(const char *name, int &dim)
     ghost_gradient = needs_gradient(make_viscosity(viscosity_type, alpha, beta, eta2, h_input, viscous_tension));
     return (void *) &ghost_gradient;
   }
+  // which loop evaluated the real pairs (counts since the pair style was defined) and
+  // on how many threads the last evaluation ran: for the tests of the loops
+  if (strcmp(name, "sph/exlo:scalar_loops") == 0) return (void *) &loops_run[0];
+  if (strcmp(name, "sph/exlo:vector_loops") == 0) return (void *) &loops_run[1];
+  if (strcmp(name, "sph/exlo:loop_threads") == 0) return (void *) &last_loop_threads;
   // contact friction reads the acceleration of the last step of the ghost atoms
   if (strcmp(name, "sph/exlo:ghost_acceleration") == 0) {
     ghost_acceleration = contact && contact->friction() > 0.0;

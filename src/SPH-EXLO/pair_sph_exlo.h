@@ -64,6 +64,10 @@ class PairSPHExlo : public Pair {
   int ghost_gradient = 0;    // 1: the viscosity reads the velocity gradient of ghost atoms
   int ghost_acceleration = 0;    // 1: contact friction reads the acceleration of ghost atoms
   double stable_courant = 1.0;    // largest stable cfl of the viscosity model
+  // which pair loop ran, for the tests (extract sph/exlo:vector_loops, :scalar_loops,
+  // :loop_threads): evaluations of the real pairs by each loop, threads of the last one
+  double loops_run[2] = {0.0, 0.0};
+  double last_loop_threads = 0.0;
   int momentum_form;
   double art_epsilon;          // Monaghan artificial stress factor, 0 = off
   int art_power;               // exponent n of W(r)/W(dp)

@@ -123,15 +123,21 @@ void PairSPHExlo::real_pairs(const Viscosity &visc)
   using T = TermSet<TERMS>;
   // the corrected kernel gradient has no vector loop (yet): its records would need K
   if constexpr (T::KGRAD) {
+    loops_run[0] += 1.0;
+    last_loop_threads = 1.0;
     scalar_pairs<K, TERMS>(visc);
   } else {
   if (!vector_loop || per_pair_tally()) {
+    loops_run[0] += 1.0;
+    last_loop_threads = 1.0;
     scalar_pairs<K, TERMS>(visc);
     return;
   }
   const int inum = list->inum;
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = loop_threads();
+  loops_run[1] += 1.0;
+  last_loop_threads = nthreads;
   using P = PackedRecord<Viscosity::NEEDS_GRADIENT, T::ART>;
   sum_layout = PairSumLayout(T::STRENGTH, T::XSPH, T::CORRECTION);
   pair_pack.reserve(atom->nmax, P::WIDTH);
