@@ -11,7 +11,7 @@ import os
 import time
 
 import sphexlo
-from sphexlo import taylor
+from sphexlo import dumps, taylor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -38,7 +38,7 @@ def main():
     lmp.close()
 
     dx = 1.0e-3 / args.refine
-    positions, _ = taylor.read_dump(dump)
+    positions = dumps.read_dump(dump)["x"]
     result = taylor.metrics(positions, dx)
     print(f"Taylor impact 3-D, Armco iron at 221 m/s: {natoms} particles "
           f"({30 * args.refine} along the bar), {steps} steps to {sim_time * 1e6:.1f} us, "

@@ -1,6 +1,8 @@
-"""Post-processing of SPH-EXLO results, in one namespace (kept for compatibility).
+"""One namespace for the post-processing helpers: a thin alias, defining nothing.
 
-The functions live in modules split by what they depend on, and are re-exported here:
+Every name here *is* the function of the module that defines it (``analysis.read_dump is
+dumps.read_dump``), re-exported for scripts that want one import; the modules are split
+by what they depend on, and new code can import the one it needs:
 
 * :mod:`sphexlo.profiles` (numpy only): :func:`layer_profile`, :func:`front_position`;
 * :mod:`sphexlo.dumps` (MDAnalysis): :func:`read_dump`, :func:`iter_dump`,
@@ -10,7 +12,7 @@ The functions live in modules split by what they depend on, and are re-exported 
 * :mod:`sphexlo.plots` (matplotlib): :func:`plot_energy`, :func:`plot_field`;
 * :mod:`sphexlo.taylor`: :func:`taylor_metrics` (:func:`sphexlo.taylor.measure`).
 
-New code can import the module it needs; this one imports all of them.
+Importing it imports all of them (MDAnalysis and matplotlib included).
 """
 
 from .dumps import (IncompleteFrameWarning, dump_columns, field_names, is_dump, iter_dump,

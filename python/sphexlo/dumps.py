@@ -355,6 +355,17 @@ def _frame(ts, columns, names):
     return frame
 
 
+def _columns(ts, columns, names):
+    data = ts.data
+    frame = {"step": int(data["step"])}
+    for column in columns:
+        values = np.array(data[column], dtype=float)
+        if column in ("id", "type"):
+            values = values.astype(np.int64)
+        frame[names.get(column, column)] = values
+    return frame
+
+
 def _frame_index(path, frame, count):
     """A frame index within the complete frames, negative from the end."""
     try:
@@ -417,8 +428,11 @@ def iter_dump(path, fields=None):
             yield _frame(universe.trajectory[k], info.columns, names)
 
 
-def read_dump(path, frame=-1, fields=None):
+def read_dump(path, frame=-1, fields=None, packed=True):
     """Read one complete frame of a LAMMPS text dump with MDAnalysis.
+
+    This is the one dump reader of the package, its command line, the benchmarks and
+    the tests.
 
     Parameters
     ----------
@@ -429,11 +443,17 @@ def read_dump(path, frame=-1, fields=None):
         end).
     fields : sequence of str or str, optional
         Names of unnamed compute columns, see :func:`field_names`.
+    packed : bool, optional
+        True (default): positions, velocities and stress packed as described in
+        :func:`iter_dump`. False: ``step`` and every column under its header name,
+        one (N,) array each (``x``, ``y``, ``vx``, ``c_s[1]`` ...), as the tests
+        compare them column by column.
 
     Returns
     -------
     dict
-        The frame, with the keys described in :func:`iter_dump`.
+        The frame, with the keys described in :func:`iter_dump` (``packed=True``), or
+        one key per header column (``packed=False``); atoms sorted by ID.
 
     Raises
     ------
@@ -450,7 +470,10 @@ def read_dump(path, frame=-1, fields=None):
     names = field_names(info.columns, fields)
     with _quiet_mdanalysis():
         universe, _source = _universe(path, info.columns)
-        return _frame(universe.trajectory[index], info.columns, names)
+        ts = universe.trajectory[index]
+        if not packed:
+            return _columns(ts, info.columns, names)
+        return _frame(ts, info.columns, names)
 
 
 def read_columns(path, columns, frame=-1):

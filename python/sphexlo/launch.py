@@ -19,6 +19,7 @@ and returns its output; :func:`loop_time`, :func:`loop_times`, :func:`section_ti
 
 import os
 import re
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -49,6 +50,34 @@ def binary():
         raise FileNotFoundError(f"sphexlo-lmp: no LAMMPS executable at {path} (the lammps "
                                 "wheel ships it; a LAMMPS built by hand has its own lmp)")
     return path
+
+
+def lmp_command():
+    """The LAMMPS command line of :func:`run_lmp`: ``$SPHEXLO_LMP`` if set (for example the
+    ``lmp`` of a LAMMPS built with Open MPI, run in the environment as it is), else the
+    binary of the ``lammps`` wheel (:func:`binary`).
+
+    Returns
+    -------
+    list of str
+    """
+    if os.environ.get("SPHEXLO_LMP"):
+        return shlex.split(os.environ["SPHEXLO_LMP"])
+    return [binary()]
+
+
+def mpirun_command():
+    """The MPI launcher of :func:`run_lmp`: ``$SPHEXLO_MPIRUN`` if set (for example
+    ``mpirun.openmpi --oversubscribe``; it must match the MPI of the LAMMPS run), else the
+    ``mpirun`` of this Python environment.
+
+    Returns
+    -------
+    list of str
+    """
+    if os.environ.get("SPHEXLO_MPIRUN"):
+        return shlex.split(os.environ["SPHEXLO_MPIRUN"])
+    return [os.path.join(os.path.dirname(sys.executable), "mpirun")]
 
 
 def _mpi_library_dir():
@@ -188,13 +217,15 @@ def run_lmp(input_file, variables=None, workdir=None, nprocs=1, plugin=None, mea
     """
     input_file = os.path.abspath(os.fspath(input_file))
     workdir = os.fspath(workdir) if workdir is not None else os.path.dirname(input_file)
-    cmd = [binary(), "-in", input_file, "-log", "none", "-nocite"]
+    cmd = lmp_command() + ["-in", input_file, "-log", "none", "-nocite"]
     for name, value in (variables or {}).items():
         cmd += ["-var", str(name), str(value)]
     cmd += list(args)
     if nprocs > 1:
-        cmd = [os.path.join(os.path.dirname(sys.executable), "mpirun"), "-np", str(nprocs)] + cmd
-    env = environment(plugin=plugin)
+        cmd = mpirun_command() + ["-np", str(nprocs)] + cmd
+    # a LAMMPS of one's own ($SPHEXLO_LMP) runs in the environment given to it
+    own = bool(os.environ.get("SPHEXLO_LMP")) and plugin is None
+    env = dict(os.environ) if own else environment(plugin=plugin)
     usage = None
     if measure:
         usage = tempfile.NamedTemporaryFile("r", suffix=".time")
@@ -221,7 +252,7 @@ def run_lmp(input_file, variables=None, workdir=None, nprocs=1, plugin=None, mea
             os.remove(os.path.join(directory, "sphexloplugin.so"))
             os.rmdir(directory)
     if check and proc.returncode != 0:
-        tail = "\n".join(proc.stdout.splitlines()[-15:])
+        tail = "\n".join(proc.stdout.splitlines()[-40:])
         raise RuntimeError(f"{' '.join(cmd)} failed (exit status {proc.returncode}):\n{tail}")
     return Result(proc.stdout, wall, peak, cpu, proc.returncode, cmd)
 

@@ -182,6 +182,9 @@ class _Watcher:
         # one on every extract_global call, which must not race with this thread
         address = ctypes.cast(lmp.lib.lammps_extract_global, ctypes.c_void_p).value
         self.extract = ctypes.CFUNCTYPE(ctypes.c_void_p, ctypes.c_void_p, ctypes.c_char_p)(address)
+        # ntimestep and atimestep are bigint: 8 bytes in the smallbig and bigbig builds,
+        # 4 in smallsmall; LAMMPS reports the size
+        self.bigint = ctypes.c_int64 if lmp.extract_setting("bigint") == 8 else ctypes.c_int32
         self.stop = threading.Event()
         self.last_step = None
         self.thread = threading.Thread(target=self._loop, name="sphexlo-progress", daemon=True)
@@ -192,10 +195,10 @@ class _Watcher:
         return ctypes.cast(address, ctypes.POINTER(ctype))[0] if address else 0
 
     def sample(self):
-        step = self._read(b"ntimestep", ctypes.c_int64)
+        step = self._read(b"ntimestep", self.bigint)
         dt = self._read(b"dt", ctypes.c_double)
         atime = self._read(b"atime", ctypes.c_double)
-        atimestep = self._read(b"atimestep", ctypes.c_int64)
+        atimestep = self._read(b"atimestep", self.bigint)
         now = atime + (step - atimestep) * dt
         fraction = now / self.end_time if self.end_time else None
         return Progress(int(step), now, dt, self.end_time, fraction,

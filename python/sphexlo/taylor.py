@@ -73,36 +73,6 @@ def reference(materials):
     return REFERENCES[found.pop()]
 
 
-def read_dump(path, columns=(), frame=-1):
-    """Positions and extra columns of a frame of a LAMMPS dump (default: the last
-    complete one), read with MDAnalysis's LAMMPSDUMP reader (:mod:`sphexlo.dumps`).
-
-    Parameters
-    ----------
-    path : str or path-like
-        ``dump custom`` file with ``id x y`` (and ``z`` in 3-D).
-    columns : sequence of str, optional
-        Names of further dump columns to return, exactly as written in the dump header
-        (``vx``, ``c_s[2]``, or ``rho`` in a dump with named columns).
-    frame : int, optional
-        Index among the complete frames (default: the last).
-
-    Returns
-    -------
-    positions : ndarray, shape (N, 3)
-        Coordinates as written in the dump, sorted by atom id.
-    extra : dict
-        The requested columns, sorted the same way.
-
-    Raises
-    ------
-    ValueError
-        If a column is not in the dump header, or the dump has no complete frame.
-    """
-    data = dumps.read_columns(path, columns, frame=frame)
-    return data["x"], {name: data[name] for name in columns}
-
-
 def check_spacing(positions, dx, dimension=3, axis=None, option="dx"):
     """Refuse a spacing or dimension that cannot belong to these particles.
 

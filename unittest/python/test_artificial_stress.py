@@ -4,7 +4,9 @@ import os
 
 import numpy as np
 
-from conftest import IRON, REPO, read_dump, run_lmp
+from conftest import IRON, REPO
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 TAYLOR2D = os.path.join(REPO, "examples", "taylor-2d", "in.taylor2d")
 
@@ -14,8 +16,8 @@ def taylor2d(tmp_path, name, option):
     text = text.replace("artificial_stress 0.3 4", option)
     script = tmp_path / f"in.{name}"
     script.write_text(text)
-    run_lmp(str(script), 1, {"dumpfile": tmp_path / f"{name}.dump"}, cwd=tmp_path)
-    return read_dump(tmp_path / f"{name}.dump")
+    run_lmp(str(script), {"dumpfile": tmp_path / f"{name}.dump"}, workdir=tmp_path)
+    return read_dump(tmp_path / f"{name}.dump", packed=False)
 
 
 def test_artificial_stress_keeps_the_plane_strain_foot_on_the_wall(tmp_path):
@@ -44,8 +46,7 @@ def test_artificial_stress_zero_is_off(tmp_path):
     for name, option in (("none", ""), ("zero", "artificial_stress 0.0 4")):
         script = tmp_path / f"in.{name}"
         script.write_text(base.replace("artificial_stress 0.3 4", option))
-        run_lmp(str(script), 1, {"dumpfile": tmp_path / f"{name}.dump", "nsteps": 300},
-                cwd=tmp_path)
-        outs.append(read_dump(tmp_path / f"{name}.dump"))
+        run_lmp(str(script), {"dumpfile": tmp_path / f"{name}.dump", "nsteps": 300}, workdir=tmp_path)
+        outs.append(read_dump(tmp_path / f"{name}.dump", packed=False))
     for key in ("x", "y", "vx", "vy", "rho", "sxx"):
         assert np.array_equal(outs[0][key], outs[1][key]), key

@@ -305,13 +305,13 @@ def test_two_ranks_agree_with_one(tmp_path):
     length and footprint (printed to 1 um)."""
     import os
 
-    from conftest import REPO, run_lmp
+    from conftest import REPO
+    from sphexlo.launch import run_lmp
 
     script = os.path.join(REPO, "examples", "taylor-rz", "in.taylor-rz")
     lines = {}
     for nprocs in (1, 2):
-        out = run_lmp(script, nprocs=nprocs, cwd=os.path.dirname(script),
-                      variables={"t_end": "10.0e-6", "dumpfile": str(tmp_path / f"d{nprocs}")})
+        out = run_lmp(script, {"t_end": "10.0e-6", "dumpfile": str(tmp_path / f"d{nprocs}")}, workdir=os.path.dirname(script), nprocs=nprocs).output
         line = [l for l in out.splitlines() if l.startswith("TAYLOR")][0].split()
         lines[nprocs] = (float(line[2]), float(line[4]))
     assert lines[1] == lines[2]

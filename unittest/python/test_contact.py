@@ -29,7 +29,9 @@ import numpy as np
 import pytest
 from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
 
-from conftest import IRON, REPO, run_lmp, read_dump
+from conftest import IRON, REPO
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 ALUMINIUM = f"{REPO}/potentials/aluminium.sphexlo"
 DX = 1.0e-3
@@ -285,13 +287,13 @@ fix int all sph/exlo cfl 0.3
 fix site all store/state 0 x y
 run 300
 """ + dump)
-    run_lmp(str(full), 1, {"out": tmp_path / "one.dump"}, cwd=tmp_path)
-    run_lmp(str(full), 2, {"out": tmp_path / "two.dump"}, cwd=tmp_path)
-    run_lmp(str(off), 1, {"out": tmp_path / "off.dump"}, cwd=tmp_path)
-    run_lmp(str(first), 1, cwd=tmp_path)
-    run_lmp(str(second), 1, {"out": tmp_path / "split.dump"}, cwd=tmp_path)
+    run_lmp(str(full), {"out": tmp_path / "one.dump"}, workdir=tmp_path)
+    run_lmp(str(full), {"out": tmp_path / "two.dump"}, workdir=tmp_path, nprocs=2)
+    run_lmp(str(off), {"out": tmp_path / "off.dump"}, workdir=tmp_path)
+    run_lmp(str(first), workdir=tmp_path)
+    run_lmp(str(second), {"out": tmp_path / "split.dump"}, workdir=tmp_path)
     def by_site(path):
-        snapshot = read_dump(path)
+        snapshot = read_dump(path, packed=False)
         order = np.lexsort((snapshot["f_site[2]"], snapshot["f_site[1]"]))
         return {name: values[order] for name, values in snapshot.items()}
 
@@ -342,9 +344,7 @@ def test_examples_run(tmp_path, script, t_end, tag):
     contact after 4.2 us, the projectile from the start; momentum stays at round-off."""
     # the energy bound was measured with the Monaghan viscosity; with the examples' default
     # (limited) the rings end at 1.2e-4 (the ladder reports the contact scene for every model)
-    out = run_lmp(f"{REPO}/examples/contact/{script}", 1,
-                  {"t_end": t_end, "dumpfile": tmp_path / "dump.example", "viscosity": "monaghan"},
-                  cwd=f"{REPO}/examples/contact")
+    out = run_lmp(f"{REPO}/examples/contact/{script}", {"t_end": t_end, "dumpfile": tmp_path / "dump.example", "viscosity": "monaghan"}, workdir=f"{REPO}/examples/contact").output
     line = [l for l in out.splitlines() if l.startswith(tag)][-1].split()
     values = dict(zip(line[1::2], map(float, line[2::2])))
     assert values["contact_energy"] > 0.0

@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 
-from conftest import IRON, read_dump, run_lmp
+from conftest import IRON
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 GAMMA_DOT = 1.0e4  # 1/s
 
@@ -34,8 +36,8 @@ velocity all set v_vx 0 0 units box
 run 1
 write_dump all custom {name}.dump id x y z f_int[37] modify sort id format float %.17g
 """)
-    run_lmp(str(script), cwd=tmp_path)
-    return read_dump(tmp_path / f"{name}.dump")
+    run_lmp(str(script), workdir=tmp_path)
+    return read_dump(tmp_path / f"{name}.dump", packed=False)
 
 
 def test_corrected_gradient_is_exact_for_a_linear_field(tmp_path):
@@ -115,7 +117,7 @@ thermo_modify format float %.17g
 thermo 50
 run {steps}
 """)
-    out = run_lmp(str(script), cwd=tmp_path)
+    out = run_lmp(str(script), workdir=tmp_path).output
     rows = []
     reading = False
     for line in out.splitlines():

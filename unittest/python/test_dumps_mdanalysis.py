@@ -6,7 +6,8 @@ import os
 
 import pytest
 
-from conftest import REPO, run_lmp
+from conftest import REPO
+from sphexlo.launch import run_lmp
 
 EXAMPLES = [("taylor-rz", "in.taylor-rz", {}), ("taylor-steel", "in.taylor-steel-rz", {"across": 8}),
             ("contact", "in.projectile", {}), ("contact", "in.rings", {}),
@@ -18,8 +19,7 @@ def test_example_dump_opens_in_mdanalysis(tmp_path, folder, script, variables):
     import MDAnalysis as mda
 
     dump = tmp_path / "dump.example"
-    run_lmp(os.path.join(REPO, "examples", folder, script), cwd=os.path.join(REPO, "examples", folder),
-            variables={"dumpfile": dump, "nsteps": 10, **variables})
+    run_lmp(os.path.join(REPO, "examples", folder, script), {"dumpfile": dump, "nsteps": 10, **variables}, workdir=os.path.join(REPO, "examples", folder))
     universe = mda.Universe(str(dump), format="LAMMPSDUMP")
     assert universe.atoms.n_atoms > 0
     assert universe.trajectory.n_frames >= 1

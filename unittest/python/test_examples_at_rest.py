@@ -8,7 +8,8 @@ import shutil
 
 import pytest
 
-from conftest import REPO, run_lmp
+from conftest import REPO
+from sphexlo.launch import run_lmp
 
 # example folder, input, variables that keep the run short, result line tag
 CASES = [
@@ -38,7 +39,7 @@ def tree(tmp_path_factory):
 @pytest.mark.parametrize("folder,name,variables,tag", CASES, ids=[c[1] for c in CASES])
 def test_example_runs_at_speed_zero(tree, folder, name, variables, tag):
     cwd = tree / "examples" / folder
-    out = run_lmp(name, variables=dict(variables, speed=0.0), cwd=cwd)
+    out = run_lmp(name, dict(variables, speed=0.0), workdir=cwd).output
     assert "Divide by 0" not in out and "ERROR" not in out
     if tag is None:
         return

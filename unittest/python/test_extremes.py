@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from conftest import IRON, run_lmp
+from conftest import IRON
+from sphexlo.launch import run_lmp
 
 
 LIMITED_OVERSHOOT = pytest.mark.xfail(
@@ -62,7 +63,7 @@ thermo_modify format float %.12g
 thermo 1
 run 20000
 """)
-    out = run_lmp(str(script), cwd=tmp_path)
+    out = run_lmp(str(script), workdir=tmp_path).output
     rows = []
     for line in out.splitlines():
         parts = line.split()
@@ -103,8 +104,7 @@ def test_adaptive_step_is_stable_up_to_the_limit_of_the_model(tmp_path, viscosit
     largest cfl the fix accepts, 1.0 (measured 400 steps, balance +0.19 %); the limited
     and Balsara models count only their compression speed and are stable up to 0.5
     (measured 500 steps, +0.07 % and +0.37 %). Bound 2 %, the Taylor target."""
-    out = run_lmp(str(taylor_with(tmp_path, f"fix int all sph/exlo cfl {cfl}")), cwd=tmp_path,
-                  variables={"dumpfile": tmp_path / "d", "viscosity": viscosity})
+    out = run_lmp(str(taylor_with(tmp_path, f"fix int all sph/exlo cfl {cfl}")), {"dumpfile": tmp_path / "d", "viscosity": viscosity}, workdir=tmp_path).output
     line = [l for l in out.splitlines() if l.startswith("TAYLOR")][-1].split()
     values = dict(zip(line[1::2], map(float, line[2::2])))
     print(viscosity, cfl, values)
@@ -116,8 +116,7 @@ def test_cfl_above_the_limit_of_the_model_is_warned(tmp_path):
     """cfl 0.7 with the limited viscosity is beyond its measured stable range (the
     Taylor run ends with an energy balance of +11 %): the fix says so at the start."""
     script = taylor_with(tmp_path, "fix int all sph/exlo cfl 0.7")
-    out = run_lmp(str(script), cwd=tmp_path,
-                  variables={"dumpfile": tmp_path / "d", "viscosity": "limited", "nsteps": 0})
+    out = run_lmp(str(script), {"dumpfile": tmp_path / "d", "viscosity": "limited", "nsteps": 0}, workdir=tmp_path).output
     assert "fix sph/exlo: cfl 0.7 is above 0.5, the largest Courant factor measured stable" in out
 
 
@@ -128,7 +127,7 @@ def test_too_large_fixed_step_stops_with_a_message(tmp_path, dt):
     the atom and the step, before the run can go wrong."""
     script = taylor_with(tmp_path, f"timestep {dt}\nfix int all sph/exlo")
     with pytest.raises(RuntimeError) as info:
-        run_lmp(str(script), cwd=tmp_path, variables={"dumpfile": tmp_path / "d"})
+        run_lmp(str(script), {"dumpfile": tmp_path / "d"}, workdir=tmp_path)
     text = str(info.value)
     assert "fix sph/exlo: the fixed time step" in text and "is a Courant number" in text
     assert "at atom" in text and "at step" in text
@@ -143,7 +142,7 @@ def test_too_large_fixed_step_past_the_guard_stops_with_a_message(tmp_path, dt):
     the step and the energy terms, before any NaN reaches the thermo output."""
     script = taylor_with(tmp_path, f"timestep {dt}\nfix int all sph/exlo cfl_limit 100 warn")
     with pytest.raises(RuntimeError) as info:
-        run_lmp(str(script), cwd=tmp_path, variables={"dumpfile": tmp_path / "d"})
+        run_lmp(str(script), {"dumpfile": tmp_path / "d"}, workdir=tmp_path)
     text = str(info.value)
     per_atom = (("ERROR on proc 0: fix" in text or "ERROR on proc 0: pair_style" in text)
                 and "atom" in text and "at step" in text)

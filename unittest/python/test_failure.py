@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 
-from conftest import IRON, read_dump, run_lmp
+from conftest import IRON
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 SPALL = """material ArmcoIronSpall
   units     si
@@ -48,10 +50,10 @@ compute s all sph/exlo/atom p damage
 variable t equal time
 fix stop all halt 10 v_t > 3.0e-6 error continue
 run 100000
-write_dump all custom {name}.dump id x vx c_s[1] c_s[2] modify sort id format float %.17g
+write_dump all custom {name}.dump id x y z vx c_s[1] c_s[2] modify sort id format float %.17g
 """)
-    run_lmp(str(script), cwd=tmp_path)
-    return read_dump(tmp_path / f"{name}.dump")
+    run_lmp(str(script), workdir=tmp_path)
+    return read_dump(tmp_path / f"{name}.dump", packed=False)
 
 
 @pytest.mark.parametrize("failure", ["pmin pmin -1.0e9", "principal-stress smax 1.0e9"])
@@ -82,7 +84,7 @@ def test_failure_none_is_off(tmp_path):
     script = (tmp_path / "in.a").read_text().replace(str(tmp_path / "a.sphexlo"),
                                                      str(tmp_path / "plain.sphexlo"))
     (tmp_path / "in.b").write_text(script.replace("a.dump", "b.dump"))
-    run_lmp(str(tmp_path / "in.b"), cwd=tmp_path)
-    b = read_dump(tmp_path / "b.dump")
+    run_lmp(str(tmp_path / "in.b"), workdir=tmp_path)
+    b = read_dump(tmp_path / "b.dump", packed=False)
     for key in ("x", "vx", "c_s[1]"):
         assert np.array_equal(a[key], b[key])

@@ -9,8 +9,10 @@ import numpy as np
 import pytest
 
 from sphexlo import taylor
+from sphexlo.dumps import read_dump
 
-from conftest import REPO, run_lmp
+from conftest import REPO
+from sphexlo.launch import run_lmp
 
 STEEL = os.path.join(REPO, "examples", "taylor-steel", "in.taylor-steel-3d")
 
@@ -40,13 +42,12 @@ def test_compute_reads_the_undeformed_bar(tmp_path, across):
     line's diameter within 1 % of 6.4 mm, rmax with its old bias, and the Python measure
     of the dump equal to the compute's to the dump's 8 digits."""
     dump = tmp_path / "bar.dump"
-    out = run_lmp(STEEL, 1, {"across": across, "t_end": 0, "nsteps": 0, "dumpfile": dump},
-                  cwd=os.path.dirname(STEEL))
+    out = run_lmp(STEEL, {"across": across, "t_end": 0, "nsteps": 0, "dumpfile": dump}, workdir=os.path.dirname(STEEL)).output
     line = [l for l in out.splitlines() if l.startswith("TAYLOR ")][-1].split()
     values = dict(zip(line[1::2], map(float, line[2::2])))
     assert values["diameter_mm"] == pytest.approx(6.4, rel=0.01)
     assert values["rmax_mm"] > 6.4 * 1.025
-    positions, _ = taylor.read_dump(str(dump))
+    positions = read_dump(str(dump))["x"]
     result = taylor.metrics(positions, 3.2e-3 / across)
     assert result["footprint"] * 1e3 == pytest.approx(values["diameter_mm"], abs=1e-3)
     assert result["rmax"] * 1e3 == pytest.approx(values["rmax_mm"], abs=1e-3)

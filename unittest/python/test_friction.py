@@ -22,7 +22,9 @@ import numpy as np
 import pytest
 from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR, LMP_TYPE_VECTOR
 
-from conftest import IRON, REPO, run_lmp, read_dump
+from conftest import IRON, REPO
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 DX = 1.0e-3
 M1 = 7850.0 * DX**3    # mass of one particle
@@ -297,10 +299,10 @@ def test_ranks_newton_and_restart(tmp_path):
         + "run 200\n" + RANKS_DUMP.format())
 
     def run(script, name, px=1, newton="on"):
-        out = run_lmp(str(tmp_path / script), px, {"out": tmp_path / f"{name}.dump",
-                                                  "px": px, "newton": newton}, cwd=tmp_path)
+        out = run_lmp(str(tmp_path / script), {"out": tmp_path / f"{name}.dump",
+                                                  "px": px, "newton": newton}, workdir=tmp_path, nprocs=px).output
         heats = [l for l in out.splitlines() if l.startswith("HEAT")]
-        snapshot = read_dump(tmp_path / f"{name}.dump")
+        snapshot = read_dump(tmp_path / f"{name}.dump", packed=False)
         order = np.lexsort((snapshot["f_site[3]"], snapshot["f_site[2]"], snapshot["f_site[1]"]))
         result = {key: column[order] for key, column in snapshot.items()}
         result["heat"] = np.array([float(v) for v in heats[-1].split()[1:]])
@@ -310,7 +312,7 @@ def test_ranks_newton_and_restart(tmp_path):
     print("heat at the wall and between the blocks (J):", ref["heat"])
     assert ref["heat"][0] > 0.0 and ref["heat"][1] > 0.0, "both frictions must have acted"
     others = {"two": run("in.full", "two", px=2), "off": run("in.full", "off", newton="off")}
-    run_lmp(str(tmp_path / "in.first"), 1, {"px": 1, "newton": "on"}, cwd=tmp_path)
+    run_lmp(str(tmp_path / "in.first"), {"px": 1, "newton": "on"}, workdir=tmp_path)
     others["split"] = run("in.second", "split")
     for name, other in others.items():
         for column, scale_column in (("x", "x"), ("z", "z"), ("vx", "vx"), ("vz", "vx"),
@@ -335,7 +337,7 @@ def test_zero_friction_is_frictionless(lmp, tmp_path):
                           + "write_dump all custom ${out} id x y z vx vy vz f_int[2] modify "
                           "sort id format float %.17g\n")
         out = tmp_path / "zero.dump"
-        run_lmp(str(script), 1, {"out": out, "px": 1, "newton": "on"}, cwd=tmp_path)
+        run_lmp(str(script), {"out": out, "px": 1, "newton": "on"}, workdir=tmp_path)
         return np.loadtxt(out, skiprows=9)
 
     plain = final("", "")
@@ -404,7 +406,7 @@ fix w all wall/sph/exlo zlo 0.0 friction 0.3
 fix g all gravity 10.0 vector 0 0 -1
 run 0
 """)
-    out = run_lmp(str(script), 1, cwd=tmp_path)
+    out = run_lmp(str(script), workdir=tmp_path).output
     assert "fix wall/sph/exlo w: fix g (gravity) adds its forces after the wall friction" in out
 
 
@@ -420,7 +422,7 @@ def test_taylor_rz_with_anvil_friction(tmp_path):
     script.write_text(open(TAYLOR_RZ).read().replace("../../potentials/iron.sphexlo", IRON))
     results = {}
     for mu in (0.0, 0.2):
-        out = run_lmp(str(script), 1, {"mu": mu, "dumpfile": tmp_path / "dump.rz"}, cwd=tmp_path)
+        out = run_lmp(str(script), {"mu": mu, "dumpfile": tmp_path / "dump.rz"}, workdir=tmp_path).output
         line = [l for l in out.splitlines() if l.startswith("TAYLOR")][-1].split()
         results[mu] = dict(zip(line[1::2], map(float, line[2::2])))
     print(results)

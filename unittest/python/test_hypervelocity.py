@@ -4,7 +4,9 @@ import os
 
 import numpy as np
 
-from conftest import REPO, read_dump, run_lmp
+from conftest import REPO
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 EXAMPLE = os.path.join(REPO, "examples", "hypervelocity", "in.hypervelocity")
 
@@ -22,15 +24,14 @@ def test_hypervelocity_scene_runs_without_nan(tmp_path):
                                         os.path.join(REPO, "potentials") + os.sep)
     script = tmp_path / "in.hypervelocity"
     script.write_text(text)
-    out = run_lmp(str(script), cwd=tmp_path,
-                  variables={"layers": 4, "rplate": 12.0e-3, "nmax": 300,
-                             "dumpfile": tmp_path / "dump.hv"})
+    out = run_lmp(str(script), {"layers": 4, "rplate": 12.0e-3, "nmax": 300,
+                             "dumpfile": tmp_path / "dump.hv"}, workdir=tmp_path).output
     rows = [list(map(float, line.split())) for line in out.splitlines()
             if len(line.split()) == 9 and line.split()[0].isdigit()]
     rows = np.array(rows)
     assert rows[-1, 0] == 300
     energy = rows[:, 5]
-    frame = read_dump(tmp_path / "dump.hv")
+    frame = read_dump(tmp_path / "dump.hv", packed=False)
     failed = frame["damage"].mean()
     vz = frame["vz"][frame["type"] == 1].mean()
     print(f"{len(frame['x'])} particles, energy drift {energy[-1] / energy[0] - 1:+.1e}, "

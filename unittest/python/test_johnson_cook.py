@@ -4,7 +4,9 @@ import os
 
 import numpy as np
 
-from conftest import IRON, REPO, read_dump, run_lmp
+from conftest import IRON, REPO
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 TAYLOR = os.path.join(REPO, "examples", "taylor-3d", "in.taylor3d")
 
@@ -29,10 +31,10 @@ def test_johnson_cook_stress_stays_on_its_flow_surface(tmp_path):
     text = open(TAYLOR).read().replace("../../potentials/iron.sphexlo", IRON)
     head = text.split("# stop once the bar is at rest")[0]
     script = tmp_path / "in.jc"
-    script.write_text(head + "run 150\nwrite_dump all custom jc.dump id f_int[2] f_int[9] "
+    script.write_text(head + "run 150\nwrite_dump all custom jc.dump id x y z f_int[2] f_int[9] "
                       "f_int[37] c_s[10] modify sort id format float %.17g\n")
-    run_lmp(str(script), 1, {"material": "ArmcoIronJC"}, cwd=tmp_path)
-    d = read_dump(tmp_path / "jc.dump")
+    run_lmp(str(script), {"material": "ArmcoIronJC"}, workdir=tmp_path)
+    d = read_dump(tmp_path / "jc.dump", packed=False)
     energy, epsp, rate, seqv = d["f_int[2]"], d["f_int[9]"], d["f_int[37]"], d["c_s[10]"]
     Y = armco_jc_flow_stress(epsp, rate, energy)
     assert np.all(seqv <= Y * (1.0 + 1e-9))

@@ -9,7 +9,8 @@ import os
 
 import pytest
 
-from conftest import REPO, run_lmp
+from conftest import REPO
+from sphexlo.launch import run_lmp
 
 MACHDYN = os.path.join(REPO, "examples", "taylor-3d", "in.taylor3d.machdyn")
 
@@ -30,7 +31,7 @@ def test_mirror_bar_top_moves_rigidly_until_the_wave_arrives(tmp_path, method, s
     has stopped part of it) but not more than the part behind the front: the front moves
     at c_L and the kernel spreads it over 2h = 2.4 mm, so at most (c_L t + 2h) / 30 mm
     of the bar is slowed."""
-    out = run_lmp(MACHDYN, variables={"method": method, "refine": 1, "nsteps": steps}, cwd=tmp_path)
+    out = run_lmp(MACHDYN, {"method": method, "refine": 1, "nsteps": steps}, workdir=tmp_path).output
     v = taylor_line(out)
     t = v["time_us"] * 1e-6
     assert v["particles"] == 2400 and v["simulated"] == 4800

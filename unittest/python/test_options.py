@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 
-from conftest import IRON, read_dump, run_lmp
+from conftest import IRON
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 LINEAR = """material LinearElastic
   units si
@@ -41,8 +43,8 @@ velocity b set -150.0 0 0 units box
 run {steps}
 write_dump all custom {name}.dump id x y z vx vy vz f_int[1] f_int[2] f_int[3] f_int[9] modify sort id format float %.17g
 """)
-    run_lmp(str(script), cwd=tmp_path)
-    return read_dump(tmp_path / f"{name}.dump")
+    run_lmp(str(script), workdir=tmp_path)
+    return read_dump(tmp_path / f"{name}.dump", packed=False)
 
 
 def same(a, b, keys=("x", "y", "z", "vx", "vy", "vz", "f_int[1]", "f_int[2]", "f_int[3]")):

@@ -6,7 +6,8 @@ import sys
 
 import sphexlo
 
-from conftest import IRON, run_lmp
+from conftest import IRON
+from sphexlo.launch import run_lmp
 
 
 def test_plugin_dir_holds_the_plugin():
@@ -30,7 +31,7 @@ fix int all sph/exlo cfl 0.3
 compute s all sph/exlo/atom rho
 run 2
 """)
-    out = run_lmp(str(script), cwd=tmp_path)
+    out = run_lmp(str(script), workdir=tmp_path).output
     assert "Loaded 1 plugins from" in out
 
 

@@ -13,7 +13,9 @@ import os
 import numpy as np
 import pytest
 
-from conftest import REPO, read_dump, run_lmp
+from conftest import REPO
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 from scenes import two_blocks
 
 from sphexlo import launch
@@ -72,8 +74,8 @@ def run_scene(tmp_path, name, pair_options, fix_options="", package="", nprocs=1
     script = tmp_path / f"in.{name}"
     script.write_text(scene_text(pair_options, fix_options, package))
     out = tmp_path / f"{name}.dump"
-    run_lmp(str(script), nprocs, {"out": out}, cwd=tmp_path)
-    return by_site(read_dump(out))
+    run_lmp(str(script), {"out": out}, workdir=tmp_path, nprocs=nprocs)
+    return by_site(read_dump(out, packed=False))
 
 
 @pytest.mark.parametrize("label,pair_options,fix_options", OPTIONS, ids=[o[0] for o in OPTIONS])
@@ -113,7 +115,7 @@ def test_ranks_and_threads_agree_on_taylor(tmp_path):
         out = launch.run_lmp(full, {"nsteps": 100, "dumpfile": dump}, nprocs=nprocs,
                              args=("-pk", "omp", str(threads))).output
         assert f"with {nprocs} MPI tasks x {threads} OpenMP threads" in out
-        dumps[label] = read_dump(dump)
+        dumps[label] = read_dump(dump, packed=False)
     a, b = dumps["ranks"], dumps["threads"]
     assert len(a["id"]) == len(b["id"]) == 2400
     worst = 0.0
@@ -128,6 +130,6 @@ def test_unknown_loop_is_an_error(tmp_path):
     script = tmp_path / "in.bad"
     script.write_text(scene_text("loop fast"))
     with pytest.raises(RuntimeError) as error:
-        run_lmp(str(script), 1, {"out": tmp_path / "bad.dump"}, cwd=tmp_path)
+        run_lmp(str(script), {"out": tmp_path / "bad.dump"}, workdir=tmp_path)
     assert "pair_style sph/exlo" in str(error.value) and "loop" in str(error.value)
     assert "fast" in str(error.value)

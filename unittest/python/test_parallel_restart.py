@@ -10,7 +10,9 @@ import os
 import numpy as np
 import pytest
 
-from conftest import IRON, read_dump, run_lmp
+from conftest import IRON
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 from scenes import two_blocks
 
 
@@ -57,10 +59,10 @@ def test_one_and_two_ranks_agree(tmp_path, viscosity):
     sums differs, so states agree to round-off growth. Bound 1e-10 relative."""
     script = tmp_path / "in.ranks"
     script.write_text(scene(viscosity) + "run 200\n" + dump_command("${out}"))
-    run_lmp(str(script), 1, {"out": tmp_path / "one.dump"}, cwd=tmp_path)
-    run_lmp(str(script), 2, {"out": tmp_path / "two.dump"}, cwd=tmp_path)
-    one = by_site(read_dump(tmp_path / "one.dump"))
-    two = by_site(read_dump(tmp_path / "two.dump"))
+    run_lmp(str(script), {"out": tmp_path / "one.dump"}, workdir=tmp_path)
+    run_lmp(str(script), {"out": tmp_path / "two.dump"}, workdir=tmp_path, nprocs=2)
+    one = by_site(read_dump(tmp_path / "one.dump", packed=False))
+    two = by_site(read_dump(tmp_path / "two.dump", packed=False))
     assert len(one["id"]) == len(two["id"]) == 720
     diff = max_relative_difference(one, two)
     print(f"{viscosity} 1 vs 2 ranks: max relative difference {diff:.3e}")
@@ -89,9 +91,9 @@ fix             site all store/state 0 x y z
 run             100
 """ + dump_command("split.dump"))
     for script in (cont, first, second):
-        run_lmp(str(script), nprocs, cwd=tmp_path)
-    a = read_dump(tmp_path / "continuous.dump")
-    b = read_dump(tmp_path / "split.dump")
+        run_lmp(str(script), workdir=tmp_path, nprocs=nprocs)
+    a = read_dump(tmp_path / "continuous.dump", packed=False)
+    b = read_dump(tmp_path / "split.dump", packed=False)
     diff = max_relative_difference(a, b)
     print(f"{viscosity} restart on {nprocs} rank(s): max relative difference {diff:.3e}")
     assert diff < 1e-10
@@ -105,9 +107,9 @@ def test_consecutive_runs_equal_one_run(tmp_path):
     a_script.write_text(scene("monaghan") + "run 200\n" + dump_command("a.dump"))
     b_script = tmp_path / "in.b"
     b_script.write_text(scene("monaghan") + "run 100\nrun 100\n" + dump_command("b.dump"))
-    run_lmp(str(a_script), cwd=tmp_path)
-    run_lmp(str(b_script), cwd=tmp_path)
-    diff = max_relative_difference(read_dump(tmp_path / "a.dump"), read_dump(tmp_path / "b.dump"))
+    run_lmp(str(a_script), workdir=tmp_path)
+    run_lmp(str(b_script), workdir=tmp_path)
+    diff = max_relative_difference(read_dump(tmp_path / "a.dump", packed=False), read_dump(tmp_path / "b.dump", packed=False))
     assert diff < 1e-10
 
 
@@ -119,7 +121,7 @@ def test_velocity_changed_between_runs_is_honoured(tmp_path):
     a_script.write_text(base + "velocity b set -200.0 0 0 units box\nrun 100\n" + dump_command("a.dump"))
     b_script = tmp_path / "in.b"
     b_script.write_text(base + "run 0\nvelocity b set -200.0 0 0 units box\nrun 100\n" + dump_command("b.dump"))
-    run_lmp(str(a_script), cwd=tmp_path)
-    run_lmp(str(b_script), cwd=tmp_path)
-    diff = max_relative_difference(read_dump(tmp_path / "a.dump"), read_dump(tmp_path / "b.dump"))
+    run_lmp(str(a_script), workdir=tmp_path)
+    run_lmp(str(b_script), workdir=tmp_path)
+    diff = max_relative_difference(read_dump(tmp_path / "a.dump", packed=False), read_dump(tmp_path / "b.dump", packed=False))
     assert diff < 1e-10

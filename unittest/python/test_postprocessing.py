@@ -27,7 +27,6 @@ from conftest import REPO
 
 PACKAGE = os.path.dirname(os.path.abspath(sphexlo.__file__))
 SOURCE_PACKAGE = os.path.join(REPO, "python", "sphexlo")
-COMPUTE_SOURCE = os.path.join(REPO, "src", "SPH-EXLO", "compute_sph_exlo_atom.cpp")
 
 
 # ------------------------------------------------------------------ field schema
@@ -59,16 +58,6 @@ def test_the_compute_knows_no_field_beyond_the_schema(lmp):
     assert "unknown field nosuchfield" in message
     known = re.search(r"known: ([^)]*)\)", message).group(1).split()
     assert tuple(known) == fields.FIELDS
-
-
-@pytest.mark.skipif(not os.path.isfile(COMPUTE_SOURCE), reason="no source tree")
-def test_schema_matches_the_field_table_of_the_compute_source():
-    """The names and order of the table in compute_sph_exlo_atom.cpp."""
-    fields = _module("fields")
-    text = open(COMPUTE_SOURCE).read()
-    table = re.search(r"table\[\]\s*=\s*\{(.*?)\};", text, re.S).group(1)
-    names = re.findall(r'\{\s*"([^"]+)"\s*,', table)
-    assert tuple(names) == fields.FIELDS
 
 
 def test_schema_records():
@@ -134,11 +123,19 @@ def test_no_module_imports_one_that_imports_it_back(directory):
     assert "analysis" not in set().union(*graph.values()), "nothing imports the compatibility module"
 
 
-def test_analysis_keeps_its_names():
-    for name in ("layer_profile", "front_position", "read_dump", "iter_dump", "dump_columns",
-                 "field_names", "is_dump", "summary", "read_log", "energy_history",
-                 "plot_energy", "plot_field", "taylor_metrics"):
-        assert callable(getattr(analysis, name)), name
+def test_analysis_is_a_thin_alias():
+    """sphexlo.analysis defines nothing: each of its names is the object of the module
+    that defines it."""
+    from sphexlo import dumps, logs, plots, profiles
+
+    homes = {"layer_profile": profiles, "front_position": profiles, "read_dump": dumps,
+             "iter_dump": dumps, "read_columns": dumps, "dump_columns": dumps,
+             "field_names": dumps, "is_dump": dumps, "summary": dumps, "read_log": logs,
+             "energy_history": logs, "plot_energy": plots, "plot_field": plots}
+    for name, module in homes.items():
+        assert getattr(analysis, name) is getattr(module, name), name
+    assert analysis.taylor_metrics is taylor.measure
+    assert sorted(analysis.__all__) == sorted(list(homes) + ["taylor_metrics", "IncompleteFrameWarning"])
 
 
 # ---------------------------------------------------------------- test dumps
@@ -342,16 +339,25 @@ def test_dimension_is_detected_and_a_2d_dump_refuses_dimension_3(tmp_path, capsy
 # -------------------------------------------- item 14: columns named in the header
 
 
-def test_taylor_read_dump_returns_header_columns(unnamed, named):
-    positions, extra = taylor.read_dump(unnamed, columns=("vx", "c_s[2]"))
+def test_read_columns_returns_header_columns(unnamed, named):
+    extra = dumps.read_columns(unnamed, columns=("vx", "c_s[2]"))
     expected = bar_values(200)
     np.testing.assert_array_equal(extra["vx"], expected[:, 5])
     np.testing.assert_array_equal(extra["c_s[2]"], expected[:, 9])
-    np.testing.assert_allclose(positions, expected[:, 2:5], rtol=1e-9)  # %.10g in the file
-    _, extra = taylor.read_dump(named, columns=("vz", "epsp"))
+    np.testing.assert_allclose(extra["x"], expected[:, 2:5], rtol=1e-9)  # %.10g in the file
+    extra = dumps.read_columns(named, columns=("vz", "epsp"))
     np.testing.assert_array_equal(extra["epsp"], expected[:, -1])
     with pytest.raises(ValueError, match=r"no column 'rho' in the dump header \(columns: id"):
-        taylor.read_dump(unnamed, columns=("rho",))
+        dumps.read_columns(unnamed, columns=("rho",))
+
+
+def test_read_dump_unpacked_gives_every_header_column(unnamed):
+    """packed=False: each header column under its own name, sorted by id."""
+    frame = dumps.read_dump(unnamed, packed=False)
+    expected = bar_values(200)
+    for k, name in enumerate(["x", "y", "z", "vx"]):
+        np.testing.assert_allclose(frame[name], expected[:, 2 + k], rtol=1e-9, err_msg=name)
+    assert frame["id"].dtype == np.int64 and "v" not in frame and "stress" not in frame
 
 
 # ------------------------------------------- reference rows of the run's material

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from sphexlo import analysis, taylor
+from sphexlo import analysis, dumps, taylor
 from sphexlo.fields import STANDARD
 from sphexlo.run import FIELDS, Scene, replace_pair_coeff
 
@@ -170,7 +170,7 @@ def test_mdanalysis_reads_the_taylor_dumps(tmp_path, script, dx, dimension, t_en
     """The Taylor examples, stopped at 10 us, write their final dump (3-D: id type x y
     z vx vy vz c_s[*]; 2-D: id type x y z vx vy c_s[*]). MDAnalysis reads both; the
     values agree with Scene.fields and the metrics with the TAYLOR line that LAMMPS
-    prints, and with sphexlo.taylor.read_dump (single-precision positions). The same
+    prints, and with sphexlo.dumps.read_columns. The same
     2-D dump without its z column (MDAnalysis needs x y z) is read with z = 0."""
     dump = tmp_path / "final.dump"
     with Scene(script, variables={"t_end": t_end, "dumpfile": dump, "viscosity": PLATE_VISCOSITY},
@@ -206,8 +206,8 @@ def test_mdanalysis_reads_the_taylor_dumps(tmp_path, script, dx, dimension, t_en
     assert result["length"] * 1e3 == pytest.approx(printed["length_mm"], abs=1e-3)
     assert result["footprint"] * 1e3 == pytest.approx(printed["footprint_mm"], abs=1e-3)
     if dimension == 3:
-        positions, _ = taylor.read_dump(str(dump))
-        np.testing.assert_allclose(positions, frame["x"], rtol=0, atol=1e-8)
+        positions = dumps.read_columns(str(dump), ())["x"]
+        np.testing.assert_array_equal(positions, frame["x"])
 
     # energies: column v_time of the example; wall work is zero for a static wall
     assert history["time"][-1] == pytest.approx(printed["time_us"] * 1e-6, abs=0.006e-6)

@@ -14,7 +14,9 @@ import os
 import numpy as np
 import pytest
 
-from conftest import REPO, read_dump, run_lmp
+from conftest import REPO
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 EXAMPLE = os.path.join(REPO, "examples", "taylor-3d", "in.taylor3d")
 IRON = os.path.join(REPO, "potentials", "iron.sphexlo")
@@ -66,7 +68,7 @@ def taylor_run(tmp_path_factory):
     path = tmp_path_factory.mktemp("taylor")
     script = path / "in.full"
     script.write_text(example_until_run(f"restart 100 r.*.restart\nrun {STEPS}\n") + final_dump())
-    run_lmp(str(script), variables={"out": "full.dump"}, cwd=path)
+    run_lmp(str(script), {"out": "full.dump"}, workdir=path)
     return path
 
 
@@ -78,10 +80,10 @@ def test_restart_of_the_deformed_taylor_bar_continues(taylor_run, step):
     script = taylor_run / "in.continue"
     script.write_text(continuation())
     out = f"split{step}.dump"
-    run_lmp(str(script), variables={"restart": f"r.{step}.restart", "out": out}, cwd=taylor_run)
-    diff = max_relative_difference(read_dump(taylor_run / "full.dump"), read_dump(taylor_run / out))
+    run_lmp(str(script), {"restart": f"r.{step}.restart", "out": out}, workdir=taylor_run)
+    diff = max_relative_difference(read_dump(taylor_run / "full.dump", packed=False), read_dump(taylor_run / out, packed=False))
     print(f"restart at step {step}: max relative difference {diff:.3e} at step {STEPS}")
-    assert read_dump(taylor_run / out)["f_int[9]"].max() > 0.5, "the bar should be deformed"
+    assert read_dump(taylor_run / out, packed=False)["f_int[9]"].max() > 0.5, "the bar should be deformed"
     assert diff < 1e-10
 
 
@@ -89,8 +91,7 @@ def test_restart_with_another_fix_id_is_an_error(taylor_run):
     script = taylor_run / "in.other_id"
     script.write_text(continuation(fix="int2"))
     with pytest.raises(RuntimeError) as info:
-        run_lmp(str(script), variables={"restart": "r.700.restart", "out": "x.dump"},
-                cwd=taylor_run)
+        run_lmp(str(script), {"restart": "r.700.restart", "out": "x.dump"}, workdir=taylor_run)
     message = str(info.value)
     assert "holds the SPH state" in message
     assert "of fix ID int, but this fix has ID int2" in message
@@ -102,8 +103,7 @@ def test_mass_changed_after_the_restart_is_still_checked(taylor_run):
     script = taylor_run / "in.mass"
     script.write_text(continuation().replace("neighbor ", "mass 1 2.5e-5\nneighbor ", 1))
     with pytest.raises(RuntimeError) as info:
-        run_lmp(str(script), variables={"restart": "r.700.restart", "out": "x.dump"},
-                cwd=taylor_run)
+        run_lmp(str(script), {"restart": "r.700.restart", "out": "x.dump"}, workdir=taylor_run)
     message = str(info.value)
     assert "the mass of atom type 1 is 2.5e-05" in message
     # the reference spacing, not the deformed one
@@ -121,7 +121,7 @@ def test_data_file_of_the_deformed_taylor_bar_continues(tmp_path):
     text = example_until_run("run 700\nwrite_data state.data\n" + final_dump())
     text = text.replace("create_box      1 box\n", "create_box      1 box\n" + PROPERTIES + "\n")
     first.write_text(text)
-    run_lmp(str(first), variables={"out": "before.dump"}, cwd=tmp_path)
+    run_lmp(str(first), {"out": "before.dump"}, workdir=tmp_path)
     second = tmp_path / "in.second"
     second.write_text(f"""
 {PROPERTIES}
@@ -138,9 +138,9 @@ fix             int all sph/exlo cfl 0.3
 fix             anvil all wall/sph/exlo zlo 0.0 friction 0.0
 run             0
 """ + final_dump() + "run 20\n")
-    out = run_lmp(str(second), variables={"out": "after.dump"}, cwd=tmp_path)
+    out = run_lmp(str(second), {"out": "after.dump"}, workdir=tmp_path).output
     assert "masses of atom type 1 not checked" in out
-    before, after = read_dump(tmp_path / "before.dump"), read_dump(tmp_path / "after.dump")
+    before, after = read_dump(tmp_path / "before.dump", packed=False), read_dump(tmp_path / "after.dump", packed=False)
     assert before["f_int[9]"].max() > 0.5
     for name in ("x", "z", "f_int[1]", "f_int[2]", "f_int[3]", "f_int[9]"):
         np.testing.assert_allclose(after[name], before[name], rtol=1e-12, atol=1e-9)

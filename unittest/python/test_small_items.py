@@ -9,7 +9,8 @@ import pytest
 
 import sphexlo
 
-from conftest import IRON, REPO, run_lmp
+from conftest import IRON, REPO
+from sphexlo.launch import run_lmp
 
 BLOCK = ["units si", "boundary s s s", "atom_style atomic", "lattice sc 1.0e-3",
          "region box block 0 5 0 5 0 5", "create_box 1 box", "create_atoms 1 box",
@@ -51,7 +52,7 @@ def test_wall_reflections_are_not_taken_for_moved_atoms(tmp_path):
     head = text[: text.index("# stop once the bar")]
     script = tmp_path / "in.reflect"
     script.write_text(head + "run 290\nrestart 1 r.*.restart\nrun 10\n")
-    out = run_lmp(str(script), cwd=tmp_path)
+    out = run_lmp(str(script), workdir=tmp_path).output
     assert "were reflected" in out
     assert "atoms moved since the last run" not in out
     second = tmp_path / "in.second"
@@ -63,7 +64,7 @@ fix             int all sph/exlo cfl 0.3
 fix             anvil all wall/sph/exlo zlo 0.0 slip no
 run             0
 """)
-        out = run_lmp(str(second), cwd=tmp_path)
+        out = run_lmp(str(second), workdir=tmp_path).output
         assert "atoms moved since the last run" not in out, f"restart at step {step}"
 
 
@@ -88,8 +89,7 @@ def test_rebounded_taylor_bar_reports_no_footprint(tmp_path):
     from sphexlo.launch import print_values
 
     example = os.path.join(REPO, "examples", "taylor-3d")
-    out = run_lmp(os.path.join(example, "in.taylor3d"), cwd=example,
-                  variables={"speed": 10.0, "dumpfile": tmp_path / "dump"})
+    out = run_lmp(os.path.join(example, "in.taylor3d"), {"speed": 10.0, "dumpfile": tmp_path / "dump"}, workdir=example).output
     assert "the impact face has left the wall" in out
     values = print_values(out, "TAYLOR")
     assert values["footprint_mm"] != values["footprint_mm"]    # nan

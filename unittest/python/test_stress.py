@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from conftest import IRON, REPO, run_lmp
+from conftest import IRON, REPO
+from sphexlo.launch import run_lmp
 
 ALUMINIUM = os.path.join(REPO, "potentials", "aluminium.sphexlo")
 DX = 0.5e-3
@@ -82,7 +83,7 @@ thermo 20
 fix stop all halt 1 v_ratio > {ratio} error continue
 run 100000
 """)
-    out = run_lmp(str(script), cwd=tmp_path)
+    out = run_lmp(str(script), workdir=tmp_path).output
     rows = [list(map(float, line.split()))[1:] for line in out.splitlines()
             if len(line.split()) == 9 and line.split()[0].isdigit()]
     return np.array(rows)
@@ -158,7 +159,7 @@ thermo 100
 fix stop all halt 1 v_strain > {strain} error continue
 run 100000
 """)
-    run_lmp(str(script), cwd=tmp_path)
+    run_lmp(str(script), workdir=tmp_path)
     return nearest_neighbours(tmp_path / f"{name}.dump", periodic)
 
 

@@ -8,7 +8,8 @@ import re
 
 import pytest
 
-from conftest import REPO, run_lmp
+from conftest import REPO
+from sphexlo.launch import run_lmp
 
 EXAMPLE = os.path.join(REPO, "examples", "taylor-steel")
 STEEL = os.path.join(EXAMPLE, "steel.sphexlo")
@@ -55,8 +56,7 @@ def test_first_steps_of_the_impact(tmp_path, name, across, particles, length0):
     """80 steps at 287 m/s: the bar of the stated initial length is on the wall, shorter
     by the distance its top has moved, wider at the impact face, and its energy balance
     closes."""
-    out = run_lmp(os.path.join(EXAMPLE, name), 1,
-                  {"across": across, "nsteps": 80, "dumpfile": tmp_path / "dump"}, cwd=EXAMPLE)
+    out = run_lmp(os.path.join(EXAMPLE, name), {"across": across, "nsteps": 80, "dumpfile": tmp_path / "dump"}, workdir=EXAMPLE).output
     assert f"TAYLOR-STEEL initial length {length0:.3f} mm" in out
     v = taylor_line(out)
     assert v["length0_mm"] == pytest.approx(length0)
@@ -81,6 +81,6 @@ def test_bad_heat_fraction_names_the_file_and_line(tmp_path):
     script = open(os.path.join(EXAMPLE, "in.taylor-steel-rz")).read()
     (tmp_path / "in.steel").write_text(script.split("fix             int")[0] + "run 0\n")
     with pytest.raises(RuntimeError) as err:
-        run_lmp(str(tmp_path / "in.steel"), 1, {"across": 2}, cwd=tmp_path)
+        run_lmp(str(tmp_path / "in.steel"), {"across": 2}, workdir=tmp_path)
     assert f"steel.sphexlo:{line + 1}: material Steel42CrMo4: strength johnson-cook " \
            "heat_fraction must be in (0,1], got 1.5" in str(err.value)

@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
 
-from conftest import IRON, REPO, read_dump, run_lmp
+from conftest import IRON, REPO
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 TAYLOR = os.path.join(REPO, "examples", "taylor-3d", "in.taylor3d")
 
@@ -97,8 +99,8 @@ def short_taylor(tmp_path, nprocs, name, viscosity="monaghan", correction="no"):
     script.write_text(head.replace("../../potentials/iron.sphexlo", IRON) +
                       f"run 150\nwrite_dump all custom {name}.dump {TAYLOR_STATE} "
                       "modify sort id format float %.17g\n")
-    run_lmp(str(script), nprocs, cwd=tmp_path)
-    return read_dump(tmp_path / f"{name}.dump")
+    run_lmp(str(script), workdir=tmp_path, nprocs=nprocs)
+    return read_dump(tmp_path / f"{name}.dump", packed=False)
 
 
 @pytest.mark.parametrize("correction", ["no", "conservative"])
@@ -162,7 +164,7 @@ def test_taylor_reference_run(tmp_path, viscosity):
     script.write_text(text)
     words = viscosity.split()
     variables = {"dumpfile": tmp_path / "final.dump", words[0]: words[1], words[2]: words[3]}
-    out = run_lmp(str(script), 1, variables, cwd=tmp_path)
+    out = run_lmp(str(script), variables, workdir=tmp_path).output
     line = [l for l in out.splitlines() if l.startswith("TAYLOR")][-1].split()
     values = dict(zip(line[1::2], map(float, line[2::2])))
     print(values)
@@ -261,10 +263,10 @@ compute         s all sph/exlo/atom rho e sxx syy szz sxz syz
 run             150
 write_dump      upper custom twin.dump {state} modify sort id format float %.17g
 """)
-    run_lmp(str(wall), cwd=tmp_path)
-    run_lmp(str(twin), cwd=tmp_path)
-    a = read_dump(tmp_path / "wall.dump")
-    b = read_dump(tmp_path / "twin.dump")
+    run_lmp(str(wall), workdir=tmp_path)
+    run_lmp(str(twin), workdir=tmp_path)
+    a = read_dump(tmp_path / "wall.dump", packed=False)
+    b = read_dump(tmp_path / "twin.dump", packed=False)
     assert len(a["id"]) == len(b["id"]) == 360
     # create_atoms of the same region gives the same ids in both runs on one rank
     worst = {}
@@ -289,9 +291,9 @@ def test_contact_wall_puts_back_particles_that_slip_through(tmp_path):
     text = text.replace("variable        hfac   index 1.5", "variable        hfac   index 1.2")
     script = tmp_path / "in.noslip"
     script.write_text(text)
-    out = run_lmp(str(script), 1, {"dumpfile": tmp_path / "final.dump"}, cwd=tmp_path)
+    out = run_lmp(str(script), {"dumpfile": tmp_path / "final.dump"}, workdir=tmp_path).output
     line = [l for l in out.splitlines() if l.startswith("TAYLOR")][-1].split()
     values = dict(zip(line[1::2], map(float, line[2::2])))
     assert values["reflected"] > 0
     assert "crossed a contact wall" in out and "were reflected" in out
-    assert read_dump(tmp_path / "final.dump")["z"].min() >= 0.0
+    assert read_dump(tmp_path / "final.dump", packed=False)["z"].min() >= 0.0
