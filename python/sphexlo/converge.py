@@ -711,6 +711,8 @@ def _load_function(module: str, function: str, search: Sequence[str]) -> Callabl
         if mod is None:
             spec = importlib.util.spec_from_file_location(
                 "sphexlo_metric_" + re.sub(r"\W", "_", key[0]), path)
+            if spec is None or spec.loader is None:
+                raise MetricError(f"py metric: cannot load {path}")
             mod = importlib.util.module_from_spec(spec)
             spec.loader.exec_module(mod)
             _MODULES[key] = mod
@@ -903,7 +905,7 @@ def _has_index_variable(text: str, name: str) -> bool:
                      re.MULTILINE) is not None
 
 
-def _status_writer(stream=None) -> Callable[[str], None]:
+def _status_writer(stream=None) -> Callable[..., None]:
     stream = stream if stream is not None else sys.stderr
     tty = hasattr(stream, "isatty") and stream.isatty()
 
@@ -1004,8 +1006,8 @@ def run_series(input_file: str, variable: str, values: Sequence[Union[str, Numbe
         dump = os.path.join(output, f"dump.{tag}") if with_dump else None
         run_vars = dict(variables or {})
         run_vars[variable] = v
-        for name, f in links.items():
-            run_vars[name] = repr(f(float(v)))
+        for name, link in links.items():
+            run_vars[name] = repr(link(float(v)))
         if dump:
             run_vars[dump_var] = dump
         start = time.perf_counter()
@@ -1269,9 +1271,10 @@ class Study:
                         "steps", "cpu_s", "wall_s", "status", "metric", "metric_value",
                         "relative_error_to_extrapolated", "log"])
             for r in self.runs:
-                for m in self.metrics or [None]:
-                    name = m.name if m else ""
-                    v = r.values.get(name) if m else None
+                listed: List[Optional[Metric]] = list(self.metrics) or [None]
+                for metric in listed:
+                    name = metric.name if metric else ""
+                    v = r.values.get(name) if metric else None
                     a = self.analyses.get(name)
                     rel = abs(v - a.extrapolated) / abs(a.extrapolated) if (
                         v is not None and a is not None and math.isfinite(a.extrapolated)
@@ -1418,6 +1421,7 @@ def describe(a: Analysis) -> List[str]:
 
 
 def _target_line(s: Study, a: Analysis, est: Optional[Dict[str, float]]) -> str:
+    assert s.target is not None, "a target line needs a target"
     target = f"target GCI {100.0 * s.target:g} %"
     if est is None:
         return f"{target}: no estimate (needs a finite order and band)"
@@ -1500,8 +1504,8 @@ def analyze_runs(runs: List[Run], metrics: Optional[Sequence[Union[str, Metric]]
         except ConvergenceError as err:
             errors[m.name] = str(err)
     cost_runs = [r for r in good if r.cpu and r.particles]
-    cost = fit_cost([r.spacing for r in cost_runs], [r.particles for r in cost_runs],
-                    [r.cpu for r in cost_runs]) if len(cost_runs) >= 2 else None
+    cost = fit_cost([r.spacing for r in cost_runs], [float(r.particles or 0) for r in cost_runs],
+                    [float(r.cpu or 0.0) for r in cost_runs]) if len(cost_runs) >= 2 else None
     return Study(runs, parsed, analyses, errors, cost, goal, variable, rule, inverse, title)
 
 
@@ -1557,7 +1561,7 @@ def study(input_file: Optional[str] = None, vary: Optional[Tuple[str, Sequence]]
         search = sorted({os.path.dirname(os.path.abspath(p)) for p in logs})
         title = f"sphexlo converge: {len(logs)} logs"
     else:
-        if input_file is None or not vary:
+        if input_file is None or variable is None or values is None:
             raise ConvergenceError("give an input and the variable to vary, e.g. "
                                    "vary=('refine', [2, 4, 8]) (or logs=[...])")
         if len(values) < 2:

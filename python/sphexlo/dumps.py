@@ -19,6 +19,13 @@ that the box corner is at zero; they are not used). 2-D dumps without a ``z`` co
 are read with ``z = 0``.
 """
 
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+PathLike = Union[str, "os.PathLike[str]"]
+
 import contextlib
 import io
 import re
@@ -65,7 +72,7 @@ frames : list of FrameInfo
 """
 
 
-def is_dump(path):
+def is_dump(path: PathLike) -> bool:
     """Whether a file is a LAMMPS text dump (it starts with an ``ITEM:`` line).
 
     Parameters
@@ -81,7 +88,7 @@ def is_dump(path):
         return f.readline().startswith("ITEM:")
 
 
-def scan(path):
+def scan(path: PathLike) -> "DumpInfo":
     """The frames of a dump and whether each is complete, without reading its values.
 
     Parameters
@@ -159,7 +166,7 @@ def _int(line):
         return None
 
 
-def complete_frames(path):
+def complete_frames(path: PathLike) -> Tuple["DumpInfo", List["FrameInfo"]]:
     """The complete frames of a dump; warns if the last one is incomplete.
 
     Parameters
@@ -215,7 +222,7 @@ def _describe(frame):
     return f"the frame of step {step} has {frame.atoms} of its {frame.natoms} atom lines"
 
 
-def dump_columns(path):
+def dump_columns(path: PathLike) -> List[str]:
     """Per-atom column names of a LAMMPS text dump (from its first ``ITEM: ATOMS``).
 
     Parameters
@@ -234,7 +241,7 @@ def dump_columns(path):
     raise ValueError(f"{path} is not a LAMMPS dump: no 'ITEM: ATOMS' line")
 
 
-def unnamed_compute_columns(columns):
+def unnamed_compute_columns(columns: Sequence[str]) -> List[str]:
     """The columns of a header that are unnamed compute columns ``c_ID[k]``.
 
     Parameters
@@ -248,7 +255,7 @@ def unnamed_compute_columns(columns):
     return [c for c in columns if _COMPUTE_COLUMN.match(c)]
 
 
-def field_names(columns, fields=None):
+def field_names(columns: Sequence[str], fields: Union[Sequence[str], str, None] = None) -> Dict[str, str]:
     """Names for the unnamed compute columns ``c_ID[k]`` of a dump.
 
     Parameters
@@ -378,7 +385,7 @@ def _frame_index(path, frame, count):
     return index % count
 
 
-def frame_count(path):
+def frame_count(path: PathLike) -> int:
     """Number of complete frames of a dump (warns if the last one is incomplete).
 
     Parameters
@@ -392,7 +399,7 @@ def frame_count(path):
     return len(complete_frames(path)[1])
 
 
-def iter_dump(path, fields=None):
+def iter_dump(path: PathLike, fields: Union[Sequence[str], str, None] = None) -> Iterator[Dict[str, Any]]:
     """Read every complete frame of a LAMMPS text dump with MDAnalysis.
 
     Parameters
@@ -428,7 +435,8 @@ def iter_dump(path, fields=None):
             yield _frame(universe.trajectory[k], info.columns, names)
 
 
-def read_dump(path, frame=-1, fields=None, packed=True):
+def read_dump(path: PathLike, frame: int = -1, fields: Union[Sequence[str], str, None] = None,
+              packed: bool = True) -> Dict[str, Any]:
     """Read one complete frame of a LAMMPS text dump with MDAnalysis.
 
     This is the one dump reader of the package, its command line, the benchmarks and
@@ -476,7 +484,7 @@ def read_dump(path, frame=-1, fields=None, packed=True):
         return _frame(ts, info.columns, names)
 
 
-def read_columns(path, columns, frame=-1):
+def read_columns(path: PathLike, columns: Sequence[str], frame: int = -1) -> Dict[str, Any]:
     """Positions and named header columns of one complete frame of a dump.
 
     Parameters
@@ -516,7 +524,7 @@ def read_columns(path, columns, frame=-1):
     return result
 
 
-def dimension(frame):
+def dimension(frame: Mapping[str, Any]) -> int:
     """2 if the particles of a frame lie in a plane z = const, else 3.
 
     Parameters
@@ -532,7 +540,7 @@ def dimension(frame):
     return 2 if len(z) == 0 or np.ptp(z) == 0.0 else 3
 
 
-def summary(frame):
+def summary(frame: Mapping[str, Any]) -> List[Tuple[str, float, float, float]]:
     """Minimum, mean and maximum of every per-atom quantity of a frame.
 
     Parameters

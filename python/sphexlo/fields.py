@@ -14,6 +14,13 @@ Dumps written with named columns carry these names in their header::
 :func:`colname_arguments` writes the ``colname`` part of such a command.
 """
 
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+PathLike = Union[str, "os.PathLike[str]"]
+
 from collections import namedtuple
 
 Field = namedtuple("Field", "name description unit")
@@ -60,7 +67,7 @@ STRESS = ("sxx", "syy", "szz", "sxy", "sxz", "syz")
 _BY_NAME = {f.name: f for f in SCHEMA}
 
 
-def field(name):
+def field(name: str) -> "Field":
     """The :data:`Field` record of a field name.
 
     Parameters
@@ -84,7 +91,7 @@ def field(name):
                        f"(known: {' '.join(FIELDS)})") from None
 
 
-def colname_arguments(names, compute_id="s"):
+def colname_arguments(names: Sequence[str], compute_id: str = "s") -> str:
     """The ``colname`` arguments of ``dump_modify`` that name the columns of
     ``c_ID[*]`` after the fields of the compute.
 

@@ -17,6 +17,13 @@ and returns its output; :func:`loop_time`, :func:`loop_times`, :func:`section_ti
 :func:`print_values` parse that output.
 """
 
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+PathLike = Union[str, "os.PathLike[str]"]
+
 import os
 import re
 import shlex
@@ -28,7 +35,7 @@ import time
 from collections import namedtuple
 
 
-def binary():
+def binary() -> str:
     """Path of the real LAMMPS executable of the ``lammps`` wheel.
 
     Returns
@@ -52,7 +59,7 @@ def binary():
     return path
 
 
-def lmp_command():
+def lmp_command() -> List[str]:
     """The LAMMPS command line of :func:`run_lmp`: ``$SPHEXLO_LMP`` if set (for example the
     ``lmp`` of a LAMMPS built with Open MPI, run in the environment as it is), else the
     binary of the ``lammps`` wheel (:func:`binary`).
@@ -66,7 +73,7 @@ def lmp_command():
     return [binary()]
 
 
-def mpirun_command():
+def mpirun_command() -> List[str]:
     """The MPI launcher of :func:`run_lmp`: ``$SPHEXLO_MPIRUN`` if set (for example
     ``mpirun.openmpi --oversubscribe``; it must match the MPI of the LAMMPS run), else the
     ``mpirun`` of this Python environment.
@@ -102,7 +109,8 @@ def _plugin_dirs():
     return [str(ep.load()()) for ep in eps]
 
 
-def environment(plugin=None, base=None):
+def environment(plugin: Optional[PathLike] = None,
+                base: Optional[Mapping[str, str]] = None) -> Dict[str, str]:
     """The environment the real LAMMPS binary needs, as the wheel's launcher sets it.
 
     Parameters
@@ -137,7 +145,7 @@ def environment(plugin=None, base=None):
     return env
 
 
-def main(argv=None):
+def main(argv: Optional[Sequence[str]] = None) -> int:
     """Entry point of ``sphexlo-lmp``: exec the LAMMPS binary with the arguments.
 
     Parameters
@@ -284,7 +292,7 @@ def _run_streamed(cmd, workdir, env, timeout, progress):
 _LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms")
 
 
-def loop_time(output, index=0):
+def loop_time(output: str, index: int = 0) -> Tuple[float, int, int]:
     """(loop seconds, steps, atoms) of one run of a LAMMPS output.
 
     Parameters
@@ -305,7 +313,7 @@ def loop_time(output, index=0):
     return float(seconds), int(steps), int(atoms)
 
 
-def loop_times(output):
+def loop_times(output: str) -> List[Tuple[float, int, int]]:
     """(loop seconds, steps, atoms) of every run of a LAMMPS output or log, in order.
 
     An input often ends with ``run 0`` to evaluate its results; its zero-step loop is
@@ -325,7 +333,7 @@ def loop_times(output):
     return [(float(s), int(n), int(a)) for s, n, a in _LOOP.findall(output)]
 
 
-def section_time(output, section, index=0):
+def section_time(output: str, section: str, index: int = 0) -> float:
     """Seconds of one section (``Pair``, ``Neigh`` ...) of the timing breakdown of a run.
 
     Parameters
@@ -349,7 +357,7 @@ def section_time(output, section, index=0):
     return float(values[index][1])
 
 
-def print_values(output, tag):
+def print_values(output: str, tag: str) -> Dict[str, float]:
     """The ``NAME VALUE`` pairs of the last line that starts with ``tag`` (the result
     lines of the examples: ``TAYLOR length_mm 23.1 ...``), as floats.
 

@@ -6,6 +6,13 @@ command echo says which thermo keyword each new name stands for, so the energy h
 finds ``f_ID[1]`` even when the header calls it ``ke``.
 """
 
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+PathLike = Union[str, "os.PathLike[str]"]
+
 import os
 import re
 import tempfile
@@ -147,7 +154,7 @@ def _logfile_runs(path, maps):
         os.remove(copy)
 
 
-def read_log(path):
+def read_log(path: PathLike) -> Dict[str, Any]:
     """Thermo output of a LAMMPS log file, all runs joined.
 
     Parameters
@@ -182,7 +189,7 @@ def read_log(path):
             if new in r and old not in r:
                 r[old] = r[new]
     keys = list(dict.fromkeys(k for r in runs for k in r))
-    rows = {k: [] for k in keys}
+    rows: Dict[str, List[float]] = {k: [] for k in keys}
     last = None
     for r in runs:
         for i, step in enumerate(r["Step"]):
@@ -215,7 +222,8 @@ def _log_definitions(path):
     return fixes, time_vars, units
 
 
-def energy_history(path, fix_id=None, time_column=None):
+def energy_history(path: PathLike, fix_id: Optional[str] = None,
+                   time_column: Optional[str] = None) -> Dict[str, Any]:
     """Kinetic, internal and total energy against time from a LAMMPS log.
 
     Parameters

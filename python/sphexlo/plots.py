@@ -5,6 +5,13 @@ The inputs are the dicts of :mod:`sphexlo.logs` (energy histories) and of
 file itself. matplotlib is imported on first use, with the file-only Agg backend.
 """
 
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+PathLike = Union[str, "os.PathLike[str]"]
+
 import numpy as np
 
 from .profiles import layer_profile
@@ -19,7 +26,7 @@ def _pyplot():
     return plt
 
 
-def plot_energy(history, path, title="Energy history"):
+def plot_energy(history: Mapping[str, Any], path: PathLike, title: str = "Energy history") -> PathLike:
     """PNG of kinetic, internal and total energy against time.
 
     Parameters
@@ -55,7 +62,8 @@ def plot_energy(history, path, title="Energy history"):
     return path
 
 
-def plot_field(frame, field, path, axis=0, spacing=None, title=None):
+def plot_field(frame: Mapping[str, Any], field: str, path: PathLike, axis: int = 0,
+               spacing: Optional[float] = None, title: Optional[str] = None) -> PathLike:
     """PNG of a per-atom quantity against one coordinate.
 
     Every particle is drawn as a dot; with ``spacing`` the layer means of

@@ -4,10 +4,19 @@ Plain numpy on arrays; no file format, no LAMMPS (used by :mod:`sphexlo.plots` a
 the plate-impact example).
 """
 
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+from numpy.typing import ArrayLike
+
+PathLike = Union[str, "os.PathLike[str]"]
+
 import numpy as np
 
 
-def layer_profile(x, values, spacing):
+def layer_profile(x: ArrayLike, values: ArrayLike, spacing: float) -> Tuple[np.ndarray, np.ndarray]:
     """Average a per-particle quantity over lattice layers normal to one axis.
 
     Parameters
@@ -41,7 +50,7 @@ def layer_profile(x, values, spacing):
     return keys * spacing, means
 
 
-def front_position(xs, profile, level):
+def front_position(xs: ArrayLike, profile: ArrayLike, level: float) -> float:
     """Position of the leading front of a profile.
 
     Parameters

@@ -29,6 +29,7 @@ import threading
 import time as _time
 import weakref
 from collections import namedtuple
+from typing import Any
 
 import numpy as np
 
@@ -150,7 +151,7 @@ def text_progress(stream=None):
     return callback
 
 
-_OPEN_SCENES = weakref.WeakSet()
+_OPEN_SCENES: "weakref.WeakSet[Any]" = weakref.WeakSet()
 _FINALIZE_REGISTERED = False
 
 

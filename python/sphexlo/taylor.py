@@ -12,6 +12,15 @@ sph/exlo/footprint, free of the cubic lattice's bias); ``rmax`` = 2 r_max + dx i
 measure of earlier versions. In 2-D it is the width x_max - x_min + dx.
 """
 
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+from numpy.typing import ArrayLike
+
+PathLike = Union[str, "os.PathLike[str]"]
+
 import math
 from collections import namedtuple
 
@@ -49,7 +58,7 @@ REFERENCES = {
 }
 
 
-def reference(materials):
+def reference(materials: Union[str, Sequence[str], None]) -> Optional["Reference"]:
     """The :data:`Reference` that belongs to the material(s) of a run, or None.
 
     Parameters
@@ -73,7 +82,8 @@ def reference(materials):
     return REFERENCES[found.pop()]
 
 
-def check_spacing(positions, dx, dimension=3, axis=None, option="dx"):
+def check_spacing(positions: ArrayLike, dx: float, dimension: int = 3, axis: Optional[int] = None,
+                  option: str = "dx") -> None:
     """Refuse a spacing or dimension that cannot belong to these particles.
 
     Parameters
@@ -182,7 +192,8 @@ def face_layer(height, dx):
     return height < max(dx, height.min() + 0.5 * dx)
 
 
-def metrics(positions, dx, dimension=3, axis=None, wall=0.0):
+def metrics(positions: ArrayLike, dx: float, dimension: int = 3, axis: Optional[int] = None,
+            wall: float = 0.0) -> Dict[str, Any]:
     """Final length, footprint diameter (both in the units of ``positions``) and the
     profile: radius (3-D) or half width (2-D) of the outermost particles per layer.
 
@@ -217,7 +228,8 @@ def metrics(positions, dx, dimension=3, axis=None, wall=0.0):
             "profile_r": profile_r}
 
 
-def measure(frame, dx, dimension=None, axis=None, wall=0.0):
+def measure(frame: Union[Mapping[str, Any], PathLike], dx: float, dimension: Optional[int] = None,
+            axis: Optional[int] = None, wall: float = 0.0) -> Dict[str, Any]:
     """Taylor-impact metrics of a frame or dump, with the inputs checked.
 
     Parameters
@@ -247,7 +259,7 @@ def measure(frame, dx, dimension=None, axis=None, wall=0.0):
     ValueError
         See :func:`check_spacing`.
     """
-    if not isinstance(frame, dict):
+    if not isinstance(frame, Mapping):
         frame = dumps.read_dump(frame)
     if dimension is None:
         dimension = dumps.dimension(frame)
@@ -291,7 +303,8 @@ def plot_profile(result, path, title="Taylor impact", unit_scale=1.0e3):
     return path
 
 
-def report(result, unit_scale=1.0e3, material="ArmcoIron"):
+def report(result: Mapping[str, Any], unit_scale: float = 1.0e3,
+           material: str = "ArmcoIron") -> List[str]:
     """Lines of a result, with the reference rows of its material.
 
     Parameters

@@ -4,6 +4,8 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 import sphexlo
 
 from conftest import IRON
@@ -76,3 +78,31 @@ def test_citation_of_the_method_is_registered(tmp_path):
         lmp.close()
     text = cite.read_text()
     assert "SPH-EXLO package" in text and "LeeCho2011" in text and "Libersky1993" in text
+
+
+def test_import_loads_no_mpi_until_a_lammps_instance_is_made():
+    """import sphexlo and its post-processing modules load neither libmpi nor liblammps;
+    sphexlo.lammps() loads both (the MPI library first)."""
+    code = ("import sphexlo, sphexlo.dumps, sphexlo.taylor, sphexlo.profiles, sphexlo.fields\n"
+            "def loaded():\n"
+            "    maps = open('/proc/self/maps').read()\n"
+            "    return 'libmpi' in maps, 'liblammps' in maps\n"
+            "print(loaded())\n"
+            "lmp = sphexlo.lammps(cmdargs=['-log', 'none', '-screen', 'none'])\n"
+            "print(loaded())\n"
+            "lmp.close()\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("LD_LIBRARY_PATH", "LAMMPS_PLUGIN_PATH")}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.splitlines() == ["(False, False)", "(True, True)"], out.stdout
+
+
+def test_mypy_is_clean_on_the_package():
+    """mypy over python/sphexlo, with the settings of pyproject.toml ([tool.mypy])."""
+    pytest.importorskip("mypy")
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    out = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental", "python/sphexlo"],
+                         cwd=root, capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stdout[-4000:] + out.stderr[-2000:]
+    assert os.path.isfile(os.path.join(root, "python", "sphexlo", "py.typed"))

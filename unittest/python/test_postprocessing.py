@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import sphexlo
-from sphexlo import analysis, cli, taylor
+from sphexlo import analysis, cli, dumps, taylor
 
 # the modules the split added are imported where they are used, so that the tests of
 # behaviour (which use analysis, cli and taylor) also run against an older package
