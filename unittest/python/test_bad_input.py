@@ -204,6 +204,28 @@ def test_isolated_atom_is_named(lmp):
 
 
 def test_valid_input_runs(lmp):
-    """The baseline of all cases above is itself valid."""
-    for command in VALID + ["compute s all sph/exlo/atom rho p e", "run 5"]:
+    """The baseline of all cases above is itself valid, and does what it says: a block of
+    ArmcoIron at rest at rho0 has zero stress, so 5 steps leave every particle where it
+    was, at rest, at rho0, p = 0, e = 0; and the adaptive step is the closed form of
+    fix sph/exlo at rest, cfl h / c_L with c_L = sqrt(c0^2 + 4 G / (3 rho0))."""
+    import numpy as np
+
+    for command in VALID + ["compute s all sph/exlo/atom rho p e"]:
         lmp.command(command)
+    def positions():
+        n = lmp.extract_setting("nlocal")
+        order = np.argsort(lmp.numpy.extract_atom("id")[:n])
+        return lmp.numpy.extract_atom("x")[:n][order].copy()
+
+    x0 = positions()
+    lmp.command("run 5")
+    assert lmp.extract_global("ntimestep") == 5
+    nlocal = lmp.extract_setting("nlocal")
+    assert nlocal == 64
+    np.testing.assert_array_equal(positions(), x0)
+    assert np.all(lmp.numpy.extract_atom("v")[:nlocal] == 0.0)
+    state = lmp.numpy.extract_compute("s", 1, 2)[:nlocal]
+    np.testing.assert_allclose(state[:, 0], 7850.0, rtol=1e-14)
+    assert np.all(state[:, 1:] == 0.0)
+    c_l = (3630.0**2 + 4.0 * 80.0e9 / (3.0 * 7850.0)) ** 0.5
+    assert lmp.extract_global("dt") == pytest.approx(0.3 * 1.2e-3 / c_l, rel=1e-12)

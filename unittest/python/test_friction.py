@@ -379,13 +379,34 @@ def test_bad_friction_input(lmp, name, command, message):
 
 
 def test_zero_friction_with_slip_no_is_accepted(lmp):
-    """friction 0 adds no force, so an input with a variable mu also runs with slip no."""
-    for c in ["units si", "dimension 3", "boundary p p s", "atom_style atomic",
-              f"lattice sc {DX}", "region box block 0 4 0 4 0 4", "create_box 1 box",
-              "create_atoms 1 box", f"mass 1 {M1}", f"pair_style sph/exlo {1.2 * DX}",
-              f"pair_coeff * * {IRON} ArmcoIronElastic", "fix int all sph/exlo",
-              "fix w all wall/sph/exlo zlo -0.5e-3 slip no friction 0.0"]:
-        lmp.command(c)
+    """friction 0 adds no force, so an input with a variable mu also runs with slip no:
+    a block sliding (20 m/s) onto a no-slip wall (50 m/s) for 40 steps ends bit for bit
+    where the same block ends without the friction keyword."""
+    import sphexlo
+
+    def slide(instance, wall):
+        for c in ["units si", "dimension 3", "boundary p p s", "atom_style atomic",
+                  "atom_modify map array sort 0 0.0",
+                  f"lattice sc {DX}", "region box block 0 4 0 4 0 4", "create_box 1 box",
+                  "create_atoms 1 box", f"mass 1 {M1}", f"pair_style sph/exlo {1.2 * DX}",
+                  f"pair_coeff * * {IRON} ArmcoIronElastic", "fix int all sph/exlo",
+                  "velocity all set 20.0 0.0 -50.0", wall, "run 40"]:
+            instance.command(c)
+        n = instance.extract_setting("nlocal")
+        order = np.argsort(instance.numpy.extract_atom("id")[:n])
+        return (instance.numpy.extract_atom("x")[:n][order].copy(),
+                instance.numpy.extract_atom("v")[:n][order].copy())
+
+    x0, v0 = slide(lmp, "fix w all wall/sph/exlo zlo -0.5e-3 slip no friction 0.0")
+    other = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    try:
+        x1, v1 = slide(other, "fix w all wall/sph/exlo zlo -0.5e-3 slip no")
+    finally:
+        other.close()
+    np.testing.assert_array_equal(x0, x1)
+    np.testing.assert_array_equal(v0, v1)
+    # the wall acted: the block is slowed down normal to it and sheared along it
+    assert v0[:, 2].max() > -50.0 and v0[:, 0].min() < 20.0
 
 
 def test_friction_after_a_force_fix_warns(tmp_path):

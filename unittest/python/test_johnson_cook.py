@@ -51,15 +51,32 @@ def test_johnson_cook_stress_stays_on_its_flow_surface(tmp_path):
 
 
 def test_copper_material_file_parses(lmp):
-    """potentials/copper.sphexlo (second metal with Johnson-Cook constants) loads."""
+    """potentials/copper.sphexlo (second metal with Johnson-Cook constants) loads, and its
+    constants are the ones in use: at rest at rho0 the density is the file's 8930 kg/m^3,
+    the bulk sound speed is its c0 = 3940 m/s (dp/drho of the Mie-Grueneisen EOS at
+    mu = 0, e = 0) and the longitudinal speed sqrt(c0^2 + 4 G / (3 rho0)) with its shear
+    modulus 47.7 GPa, for both the Johnson-Cook (type 1) and the elastic-perfectly-plastic
+    (type 2) material."""
     import os
+
+    import numpy as np
 
     from conftest import REPO
 
     for command in ["units si", "lattice sc 1.0e-3", "region box block 0 2 0 2 0 2",
-                    "create_box 2 box", "create_atoms 1 box", "mass * 8.93e-6",
+                    "create_box 2 box", "create_atoms 1 box",
+                    "set group all type/ratio 2 0.5 4817", "mass * 8.93e-6",
                     "pair_style sph/exlo 1.2e-3",
                     f"pair_coeff * * {os.path.join(REPO, 'potentials', 'copper.sphexlo')} "
                     "CopperOFHC CopperOFHCEPP",
-                    "fix int all sph/exlo cfl 0.3", "run 0"]:
+                    "fix int all sph/exlo cfl 0.3", "compute s all sph/exlo/atom rho cs cl",
+                    "run 0"]:
         lmp.command(command)
+    nlocal = lmp.extract_setting("nlocal")
+    types = lmp.numpy.extract_atom("type")[:nlocal]
+    assert set(types) == {1, 2}
+    state = lmp.numpy.extract_compute("s", 1, 2)[:nlocal]
+    np.testing.assert_allclose(state[:, 0], 8930.0, rtol=1e-14)
+    np.testing.assert_allclose(state[:, 1], 3940.0, rtol=1e-12)
+    np.testing.assert_allclose(state[:, 2], (3940.0**2 + 4.0 * 47.7e9 / (3.0 * 8930.0)) ** 0.5,
+                               rtol=1e-12)

@@ -39,12 +39,32 @@ def _box(lmp):
 
 
 def test_every_schema_field_is_accepted_by_the_compute(lmp):
-    """Every name of sphexlo.fields is a field of compute sph/exlo/atom, at run time."""
+    """Every name of sphexlo.fields is a field of compute sph/exlo/atom, at run time, and
+    gives the quantity its schema names: on a block of ArmcoIron at rest at rho0 (set up
+    with run 0) each field has its closed-form value (rho0; zero pressure, energy, stress,
+    plastic strain and damage; bulk sound speed c0; longitudinal speed
+    sqrt(c0^2 + 4 G / (3 rho0))), the same alone as in the compute of all fields."""
+    from conftest import IRON
+
     fields = _module("fields")
-    _box(lmp)
+    for cmd in ["units si", "atom_style atomic", "lattice sc 1.0e-3", "region box block 0 4 0 4 0 4",
+                "create_box 1 box", "create_atoms 1 box", "mass 1 7.85e-6",
+                "pair_style sph/exlo 1.2e-3", f"pair_coeff * * {IRON} ArmcoIron",
+                "fix int all sph/exlo cfl 0.3"]:
+        lmp.command(cmd)
     for k, name in enumerate(fields.FIELDS):
         lmp.command(f"compute f{k} all sph/exlo/atom {name}")
     lmp.command(f"compute all_fields all sph/exlo/atom {' '.join(fields.FIELDS)}")
+    lmp.command("run 0")
+    rho0, c0, shear = 7850.0, 3630.0, 80.0e9
+    expected = dict.fromkeys(fields.FIELDS, 0.0)
+    expected.update(rho=rho0, cs=c0, cl=(c0**2 + 4.0 * shear / (3.0 * rho0)) ** 0.5)
+    n = lmp.extract_setting("nlocal")
+    every = lmp.numpy.extract_compute("all_fields", 1, 2)[:n]
+    for k, name in enumerate(fields.FIELDS):
+        alone = lmp.numpy.extract_compute(f"f{k}", 1, 1)[:n]
+        np.testing.assert_array_equal(alone, every[:, k], err_msg=name)
+        np.testing.assert_allclose(alone, expected[name], rtol=1e-12, atol=0.0, err_msg=name)
 
 
 def test_the_compute_knows_no_field_beyond_the_schema(lmp):

@@ -6,7 +6,7 @@ every one of them ran silently."""
 import pytest
 
 import sphexlo
-from lammps import LMP_STYLE_ATOM, LMP_TYPE_ARRAY
+from lammps import LMP_STYLE_ATOM, LMP_STYLE_GLOBAL, LMP_TYPE_ARRAY, LMP_TYPE_VECTOR
 
 from conftest import IRON
 
@@ -28,6 +28,26 @@ def error_of(lmp, commands):
     with pytest.raises(Exception) as info:
         run_commands(lmp, commands)
     return str(info.value)
+
+
+def total_energy(lmp):
+    """f_int[3], kinetic + internal (+ contact) energy of fix sph/exlo int."""
+    return lmp.extract_fix("int", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, 2)
+
+
+def run_conserving(lmp, commands, nsteps, dt=None, bound=1e-3):
+    """Set up with run 0, then run nsteps: the run completes every step (at the fixed
+    step dt if given) and conserves the energy f_int[3] to ``bound`` relative (the
+    blocks fly and collide with no wall and no external work); returns the drift."""
+    run_commands(lmp, commands + ["run 0"])
+    before = total_energy(lmp)
+    lmp.command(f"run {nsteps}")
+    assert lmp.extract_global("ntimestep") == nsteps
+    if dt is not None:
+        assert lmp.extract_global("dt") == dt
+    drift = abs(total_energy(lmp) / before - 1.0)
+    assert drift < bound, f"energy drift {drift:.3g} over {nsteps} steps"
+    return drift
 
 
 def log_of(tmp_path, commands):
@@ -86,9 +106,11 @@ def test_fixed_step_limit_is_the_stable_courant_number_of_the_viscosity(lmp, vis
 
 
 def test_fixed_step_below_the_monaghan_limit_passes(lmp):
+    """The same step as above with Monaghan's viscosity (stable Courant number 1.0) runs,
+    keeps its fixed step and conserves the energy."""
     commands = [c.replace("pair_style sph/exlo 1.2e-3", "pair_style sph/exlo 1.2e-3 viscosity monaghan")
                 for c in COLLISION]
-    run_commands(lmp, commands + ["timestep 1.5e-7", "fix int all sph/exlo", "run 1"])
+    run_conserving(lmp, commands + ["timestep 1.5e-7", "fix int all sph/exlo"], 1, dt=1.5e-7)
 
 
 def test_fixed_step_check_can_warn_instead(tmp_path):
@@ -99,7 +121,8 @@ def test_fixed_step_check_can_warn_instead(tmp_path):
 
 
 def test_a_stable_fixed_step_passes(lmp):
-    run_commands(lmp, COLLISION + ["timestep 3.0e-8", "fix int all sph/exlo", "run 20"])
+    """3e-8 s (Courant number 0.14) runs 20 steps at that step, conserving the energy."""
+    run_conserving(lmp, COLLISION + ["timestep 3.0e-8", "fix int all sph/exlo"], 20, dt=3.0e-8)
 
 
 def test_energy_check_stops_a_run_whose_energy_drifts(lmp):
@@ -155,8 +178,11 @@ def test_energy_check_off(tmp_path):
 
 
 def test_energy_check_passes_a_sound_run(lmp):
-    run_commands(lmp, COLLISION + ["fix int all sph/exlo cfl 0.3 energy_check 0.005 every 10",
-                                   "run 200"])
+    """A sound run (adaptive step, cfl 0.3) through the collision passes a tight watchdog
+    (0.5 %) because its energy balance, measured here from f_int[3], drifts by less."""
+    drift = run_conserving(lmp, COLLISION + ["fix int all sph/exlo cfl 0.3 energy_check 0.005 every 10"],
+                           200, bound=0.005)
+    print(f"energy drift over 200 steps: {drift:.3g}")
 
 
 @pytest.mark.parametrize("value", ["-1", "abc"])
