@@ -364,7 +364,7 @@ def _frame(ts, columns, names):
 
 def _columns(ts, columns, names):
     data = ts.data
-    frame = {"step": int(data["step"])}
+    frame = {}
     for column in columns:
         values = np.array(data[column], dtype=float)
         if column in ("id", "type"):
@@ -453,9 +453,9 @@ def read_dump(path: PathLike, frame: int = -1, fields: Union[Sequence[str], str,
         Names of unnamed compute columns, see :func:`field_names`.
     packed : bool, optional
         True (default): positions, velocities and stress packed as described in
-        :func:`iter_dump`. False: ``step`` and every column under its header name,
-        one (N,) array each (``x``, ``y``, ``vx``, ``c_s[1]`` ...), as the tests
-        compare them column by column.
+        :func:`iter_dump`. False: every column under its header name and nothing
+        else, one (N,) array each (``x``, ``y``, ``vx``, ``c_s[1]`` ...), as the
+        tests compare them column by column.
 
     Returns
     -------

@@ -1052,7 +1052,7 @@ void *PairSPHExlo::extract(const char *name, int &dim)
     return (void *) &ghost_gradient;
   }
   // which loop evaluated the real pairs (counts since the pair style was defined) and
-  // on how many threads the last evaluation ran: for the tests of the loops
+  // on how many threads the last vector evaluation ran: for the tests of the loops
   if (strcmp(name, "sph/exlo:scalar_loops") == 0) return (void *) &loops_run[0];
   if (strcmp(name, "sph/exlo:vector_loops") == 0) return (void *) &loops_run[1];
   if (strcmp(name, "sph/exlo:loop_threads") == 0) return (void *) &last_loop_threads;

@@ -65,7 +65,8 @@ class PairSPHExlo : public Pair {
   int ghost_acceleration = 0;    // 1: contact friction reads the acceleration of ghost atoms
   double stable_courant = 1.0;    // largest stable cfl of the viscosity model
   // which pair loop ran, for the tests (extract sph/exlo:vector_loops, :scalar_loops,
-  // :loop_threads): evaluations of the real pairs by each loop, threads of the last one
+  // :loop_threads): evaluations of the real pairs by each loop (the scalar one runs on one
+  // thread), threads of the last evaluation by the vector loop
   double loops_run[2] = {0.0, 0.0};
   double last_loop_threads = 0.0;
   int momentum_form;

@@ -124,12 +124,10 @@ void PairSPHExlo::real_pairs(const Viscosity &visc)
   // the corrected kernel gradient has no vector loop (yet): its records would need K
   if constexpr (T::KGRAD) {
     loops_run[0] += 1.0;
-    last_loop_threads = 1.0;
     scalar_pairs<K, TERMS>(visc);
   } else {
   if (!vector_loop || per_pair_tally()) {
     loops_run[0] += 1.0;
-    last_loop_threads = 1.0;
     scalar_pairs<K, TERMS>(visc);
     return;
   }

@@ -123,7 +123,7 @@ void PairSPHExloRZ::settings(int narg, char **arg)
                key == "artificial_stress" || key == "contact") {
       error->all(FLERR,
                  "{}: keyword {} of pair_style sph/exlo is not available in axisymmetry "
-                 "(supported: kernel, viscosity, alpha, beta, eta, isolated, hoop, axis_dt)",
+                 "(supported: kernel, viscosity, alpha, beta, eta, tension, isolated, hoop, axis_dt)",
                  cmd, key);
     } else {
       error->all(FLERR, "{}: unknown keyword {}", cmd, key);

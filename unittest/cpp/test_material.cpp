@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -323,10 +322,11 @@ TEST(MaterialFile, ShippedFilesHaveNoWarnings)
   }
 }
 
-TEST(MaterialFile, ManyMaterialsParseFast)
+TEST(MaterialFile, ManyMaterialsParse)
 {
-  // the duplicate-name check was quadratic: 48,310 materials took 12 s (against 0.5 s
-  // for the rest of the parse). A loose bound that a linear check meets many times over
+  // 50,000 materials, each name checked against the others; the duplicate-name check
+  // was quadratic (48,310 materials took 12 s): its time is measured by
+  // bench/material_parse_speed.py, which times this parse through pair_coeff
   const int n = 50000;
   std::string text;
   text.reserve(static_cast<std::size_t>(n) * 110);
@@ -334,13 +334,9 @@ TEST(MaterialFile, ManyMaterialsParseFast)
     text += "material M" + std::to_string(i) +
         "\n  units si\n  density 7850\n  eos linear c0 3630\n"
         "  strength elastic shear 80e9\nend\n";
-  const auto start = std::chrono::steady_clock::now();
   const auto mats = parse_material_text(text, SOURCE);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(mats.size(), static_cast<std::size_t>(n));
   EXPECT_EQ(mats.back().name, "M49999");
-  EXPECT_LT(seconds, 5.0);
   // a duplicate at the very end is still found, with the line of the first definition
   text += lines({"material M7", "  units si", "  density 1", "  eos linear c0 1", "end"});
   EXPECT_TRUE(parse_fails(text, 6 * n + 5, {"material M7 defined twice", "at line 48)"}));

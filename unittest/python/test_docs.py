@@ -15,7 +15,6 @@ REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 DOC = os.path.join(REPO, "doc")
 DOC_SRC = os.path.join(DOC, "src")
 PACKAGE = os.path.join(REPO, "python", "sphexlo")
-PLUGIN = os.path.join(REPO, "src", "SPH-EXLO", "sph_exlo_plugin.cpp")
 
 
 # Imported first by the Python that runs Sphinx (through PYTHONPATH): every socket
@@ -64,11 +63,17 @@ def toctree_pages(index_html):
 
 
 def plugin_styles():
-    """(style, name) of every style that the plugin registers, e.g. ("pair", "sph/exlo")."""
-    text = read(PLUGIN)
-    # the rows of the style table: {"pair", "sph/exlo", "info ...", ...}
-    styles = re.findall(r'\{\s*"(pair|fix|compute)",\s*"([^"]+)",', text)
-    assert styles, f"no style registrations found in {PLUGIN}"
+    """(style, name) of every style that the plugin registers, e.g. ("pair", "sph/exlo"),
+    as a LAMMPS instance with the plugin lists them."""
+    import sphexlo
+
+    lmp = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    try:
+        styles = [(style, name) for style, name in lmp.available_plugins(None)
+                  if style in ("pair", "fix", "compute") and "sph/exlo" in name]
+    finally:
+        lmp.close()
+    assert styles, "the plugin registers no styles"
     return styles
 
 

@@ -3,7 +3,6 @@ zero, its result line says nothing moved. At the default speed the formulas give
 same numbers as before (the reference energy is the impact's kinetic energy itself)."""
 
 import os
-import re
 import shutil
 
 import pytest
@@ -53,12 +52,47 @@ def test_example_runs_at_speed_zero(tree, folder, name, variables, tag):
         assert values["steps"] == "50"
 
 
-def test_reference_energy_is_the_impact_energy_at_the_default_speed():
-    """The ratios divide by v_eref = ternary(v_ke0>0.0,v_ke0,...): the impact's kinetic
-    energy itself whenever it is not zero, so the default runs are unchanged."""
-    for folder, name, _, tag in CASES:
-        if tag is None:
-            continue
-        text = open(os.path.join(REPO, "examples", folder, name)).read()
-        assert re.search(r"variable\s+eref\s+equal\s+ternary\(v_ke0>0\.0,v_ke0,", text), name
-        assert "/v_ke0" not in text, name
+@pytest.mark.parametrize("folder,name,variables,tag", [c for c in CASES if c[3]],
+                         ids=[c[1] for c in CASES if c[3]])
+def test_reference_energy_is_the_impact_energy_at_the_default_speed(tree, folder, name,
+                                                                     variables, tag):
+    """The ratios divide by v_eref = ternary(v_ke0>0.0,v_ke0,...): at the default speed
+    the example, run for one step in this process, has v_eref equal to the impact's
+    kinetic energy, computed here as 1/2 M v^2 from the masses and velocities LAMMPS
+    holds at the start."""
+    import numpy as np
+
+    import sphexlo
+
+    cwd = tree / "examples" / folder
+    args = ["-log", "none", "-screen", "none", "-nocite"]
+    for key, value in dict(variables, nsteps=1, t_end=1.0e-12).items():
+        args += ["-var", key, str(value)]
+    here = os.getcwd()
+    os.chdir(cwd)
+    lmp = sphexlo.lammps(cmdargs=args)
+    try:
+        kinetic = []
+
+        def start_energy():
+            n = lmp.extract_setting("nlocal")
+            v = lmp.numpy.extract_atom("v")[:n]
+            rmass = lmp.numpy.extract_atom("rmass")
+            if rmass is not None:
+                mass = rmass[:n]
+            else:
+                mass = lmp.numpy.extract_atom("mass")[lmp.numpy.extract_atom("type")[:n]]
+            kinetic.append(0.5 * float(np.sum(mass * np.sum(v * v, axis=1))))
+
+        text = open(name).read()
+        # the energy of the atoms just before the first run, then the whole input
+        head, run_and_rest = text.split("\nrun ", 1) if "\nrun " in text else (text, "")
+        lmp.commands_string(head)
+        start_energy()
+        lmp.commands_string("run " + run_and_rest)
+        assert kinetic[0] > 0.0
+        assert lmp.extract_variable("eref") == pytest.approx(kinetic[0], rel=1e-10)
+        assert lmp.extract_variable("ke0") == pytest.approx(kinetic[0], rel=1e-10)
+    finally:
+        lmp.close()
+        os.chdir(here)

@@ -100,11 +100,23 @@ def test_density_summation_is_active(tmp_path):
     assert summ["f_int[1]"].max() > 0.9 * 7850.0
 
 
-@pytest.mark.parametrize("kernel", ["wendland2", "wendland4"])
-def test_kernel_choice_is_active(tmp_path, kernel):
-    base = collision(tmp_path, "cubic", steps=100)
-    other = collision(tmp_path, kernel, pair=f"kernel {kernel}", steps=100)
-    assert np.abs(other["x"] - base["x"]).max() > 1e-9
+@pytest.mark.parametrize("kernel", ["cubic", "wendland2", "wendland4"])
+def test_kernel_choice_is_active(lmp, kernel):
+    """The kernel keyword selects the kernel that the pair sums use: the pressure of a
+    uniformly compressed periodic block (scenes.compressed_block) is p l, with l the
+    lattice sum -(1/3) tr sum_j V r_ij (x) grad W_ij of that kernel, computed here from
+    its formula; the sums of the kernels differ by 5e-4 and more, the bound is 1e-9."""
+    from scenes import KERNEL_DWDR, MU, compressed_block, lattice_factor, mie_gruneisen_pressure
+
+    dx, _rho, h = compressed_block(lmp, pair_options=f"kernel {kernel}")
+    factors = {name: lattice_factor(dx, h, dwdr) for name, dwdr in KERNEL_DWDR.items()}
+    press = lmp.get_thermo("press")
+    expected = mie_gruneisen_pressure(MU) * factors[kernel]
+    print(f"{kernel}: press {press:.9e}, lattice sums {factors}")
+    assert press == pytest.approx(expected, rel=1e-9)
+    for other, factor in factors.items():
+        if other != kernel:
+            assert abs(factor / factors[kernel] - 1.0) > 1e-4
 
 
 def test_hydrodynamic_material_has_no_deviator(tmp_path):

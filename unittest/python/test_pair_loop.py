@@ -70,6 +70,32 @@ def max_relative_difference(a, b):
     return worst
 
 
+def run_counted(tmp_path, name, pair_options, fix_options="", package=""):
+    """The scene in this process; returns the snapshot and which loop evaluated the real
+    pairs: (vector evaluations, scalar evaluations, threads of the last vector one), from
+    the pair style's extract counters."""
+    import sphexlo
+
+    script = tmp_path / f"in.{name}"
+    script.write_text(scene_text(pair_options, fix_options, package))
+    out = tmp_path / f"{name}.dump"
+    lmp = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "out", str(out)])
+    try:
+        lmp.file(str(script))
+        loops = (lmp.extract_pair("sph/exlo:vector_loops"), lmp.extract_pair("sph/exlo:scalar_loops"),
+                 lmp.extract_pair("sph/exlo:loop_threads"))
+    finally:
+        lmp.close()
+    return by_site(read_dump(out, packed=False)), loops
+
+
+# the evaluations of the scene's 100 + 0 steps: set-up and step of each run; the default
+# thermo output (press at the first and last step of a run) needs a virial tallied pair
+# by pair, which the vector loop leaves to the scalar one on those evaluations
+EVALUATIONS = 100 + 2
+THERMO_EVALUATIONS = 3
+
+
 def run_scene(tmp_path, name, pair_options, fix_options="", package="", nprocs=1):
     script = tmp_path / f"in.{name}"
     script.write_text(scene_text(pair_options, fix_options, package))
@@ -80,9 +106,15 @@ def run_scene(tmp_path, name, pair_options, fix_options="", package="", nprocs=1
 
 @pytest.mark.parametrize("label,pair_options,fix_options", OPTIONS, ids=[o[0] for o in OPTIONS])
 def test_vector_loop_matches_scalar_reference(tmp_path, label, pair_options, fix_options):
-    """100 steps with each loop. Bound 1e-12 relative (measured: 0, the same sums)."""
-    scalar = run_scene(tmp_path, "scalar", pair_options + " loop scalar", fix_options)
-    vector = run_scene(tmp_path, "vector", pair_options + " loop vector", fix_options)
+    """100 steps with each loop. Bound 1e-12 relative (measured: 0, the same sums). The
+    counters of the pair style show that each loop ran: loop scalar only the scalar one;
+    loop vector the vector one on every evaluation but those of the thermo output."""
+    scalar, (v_count, s_count, _threads) = run_counted(tmp_path, "scalar", pair_options + " loop scalar",
+                                                       fix_options)
+    assert v_count == 0 and s_count >= EVALUATIONS
+    vector, (v_count, s_count, _threads) = run_counted(tmp_path, "vector", pair_options + " loop vector",
+                                                       fix_options)
+    assert v_count >= EVALUATIONS - THERMO_EVALUATIONS and s_count <= THERMO_EVALUATIONS, (v_count, s_count)
     diff = max_relative_difference(scalar, vector)
     print(f"{label}: vector vs scalar max relative difference {diff:.3e}")
     assert diff <= 1e-12
@@ -91,9 +123,17 @@ def test_vector_loop_matches_scalar_reference(tmp_path, label, pair_options, fix
 
 @pytest.mark.parametrize("viscosity", ["monaghan", "limited"])
 def test_two_threads_match_one(tmp_path, viscosity):
-    """package omp 1 against package omp 2 on one rank. Bound 1e-12 relative."""
-    one = run_scene(tmp_path, "one", f"viscosity {viscosity}", package="package omp 1")
-    two = run_scene(tmp_path, "two", f"viscosity {viscosity}", package="package omp 2")
+    """package omp 1 against package omp 2 on one rank. Bound 1e-12 relative. The pair
+    style's counters show that the vector loop ran on 1 and on 2 threads; a plugin built
+    without OpenMP (SPHEXLO_OPENMP=OFF) runs one thread, and the test says so."""
+    one, (v_one, _s, threads_one) = run_counted(tmp_path, "one", f"viscosity {viscosity}",
+                                                package="package omp 1")
+    two, (v_two, _s, threads_two) = run_counted(tmp_path, "two", f"viscosity {viscosity}",
+                                                package="package omp 2")
+    assert v_one > 0 and v_two > 0 and threads_one == 1
+    if threads_two == 1:
+        pytest.fail("package omp 2 ran the pair loop on one thread: is the plugin built with OpenMP?")
+    assert threads_two == 2
     diff = max_relative_difference(one, two)
     print(f"{viscosity}: 1 vs 2 threads max relative difference {diff:.3e}")
     assert diff <= 1e-12

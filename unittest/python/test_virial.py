@@ -23,74 +23,11 @@ The paths: a global virial with newton on is f.r on the vector loop; per-atom vi
 (compute stress/atom) make the vector loop fall back to the scalar loop; loop scalar is
 the reference. The extract counters of the pair style show which loop ran."""
 
-import math
-
 import numpy as np
 import pytest
 
-from conftest import IRON
-
-RHO0, C0, S, GAMMA0 = 7850.0, 3630.0, 1.8, 1.81   # ArmcoIronElastic, potentials/iron.sphexlo
-MU = 0.01
-DX0 = 1.0e-3
-HFAC = 1.2
-CELLS = 8                                           # lattice cells per side of the box
-
-
-def mie_gruneisen_pressure(mu):
-    """Compression branch at e = 0 (LS-DYNA EOS 4 with a = 0; Meyers 1994, ch. 4)."""
-    return RHO0 * C0**2 * mu * (1.0 + (1.0 - GAMMA0 / 2.0) * mu) / (1.0 - (S - 1.0) * mu) ** 2
-
-
-def cubic_spline_dwdr(r, h):
-    """dW/dr of the 3-D cubic B-spline, support 2h (Monaghan 1992)."""
-    q = r / h
-    sigma = 1.0 / (math.pi * h**3)
-    if q < 1.0:
-        return sigma / h * (-3.0 * q + 2.25 * q * q)
-    if q < 2.0:
-        return sigma / h * (-0.75 * (2.0 - q) ** 2)
-    return 0.0
-
-
-def lattice_factor(dx, h):
-    """l = -(1/3) tr sum_j dx^3 r_ij (x) grad_i W_ij over a simple-cubic lattice."""
-    n = int(math.ceil(2.0 * h / dx)) + 1
-    total = 0.0
-    for i in range(-n, n + 1):
-        for j in range(-n, n + 1):
-            for k in range(-n, n + 1):
-                r = dx * math.sqrt(i * i + j * j + k * k)
-                if r == 0.0 or r >= 2.0 * h:
-                    continue
-                # r (x) grad W has trace r . (r/r) dW/dr = r dW/dr
-                total += dx**3 * r * cubic_spline_dwdr(r, h)
-    return -total / 3.0
-
-
-def compressed_block(lmp, loop, per_atom, newton="on"):
-    dx = DX0 * (1.0 + MU) ** (-1.0 / 3.0)
-    rho = RHO0 * (1.0 + MU)
-    h = HFAC * dx
-    for cmd in [
-        "units si", "atom_style atomic", "atom_modify map array", "boundary p p p",
-        f"newton {newton}", f"lattice sc {dx}",
-        f"region box block 0 {CELLS} 0 {CELLS} 0 {CELLS}", "create_box 1 box",
-        "create_atoms 1 box", f"mass 1 {RHO0 * DX0**3}",
-        "fix props all property/atom d_sph_rho", f"set group all d_sph_rho {rho}",
-        f"neighbor {0.2 * dx} bin",
-        f"pair_style sph/exlo {h} loop {loop}", f"pair_coeff * * {IRON} ArmcoIronElastic",
-        "fix int all sph/exlo",
-        "compute s all sph/exlo/atom rho p sxx",
-        "thermo_style custom step press pxx pyy pzz pxy pxz pyz",
-    ]:
-        lmp.command(cmd)
-    if per_atom:
-        lmp.command("compute sa all stress/atom NULL")
-        lmp.command("compute sum all reduce sum c_sa[1] c_sa[2] c_sa[3]")
-        lmp.command("thermo_style custom step press pxx pyy pzz pxy pxz pyz c_sum[1]")
-    lmp.command("run 0 post no")
-    return dx, rho, h
+from scenes import (CELLS, DX0, MU, RHO0, compressed_block, cubic_spline_dwdr,
+                    lattice_factor, mie_gruneisen_pressure)
 
 
 PATHS = [
@@ -121,7 +58,7 @@ def test_virial_of_a_uniformly_compressed_block(lmp, loop, per_atom, newton, ran
     np.testing.assert_allclose(state[:, 1], p, rtol=1e-12)
     np.testing.assert_allclose(state[:, 2], -p, rtol=1e-12)   # sxx of the total stress
 
-    l_factor = lattice_factor(dx, h)
+    l_factor = lattice_factor(dx, h, cubic_spline_dwdr)
     expected = p * l_factor
     assert abs(l_factor - 1.0) < 0.02, f"lattice sum {l_factor}: the closed form needs ~1"
     press = lmp.get_thermo("press")

@@ -85,9 +85,11 @@ def test_bonded_wall_holds_the_block(lmp):
 TAYLOR_STATE = "id x y z vx vy vz c_s[1] c_s[2] c_s[11]"
 
 
-def short_taylor(tmp_path, nprocs, name, viscosity="monaghan", correction="no"):
+def short_taylor(tmp_path, nprocs, name, viscosity="monaghan", correction="no", output=False):
     """The first 150 steps (5 us) of the 3-D Taylor example, by default with the
-    Monaghan viscosity the stored regression numbers were measured with."""
+    Monaghan viscosity the stored regression numbers were measured with; the final
+    dump, and with ``output`` also the LAMMPS output (its EARLY line: time, energy
+    balance)."""
     script = tmp_path / f"in.{name}"
     text = open(TAYLOR).read().replace("variable        viscosity index limited",
                                        f"variable        viscosity index {viscosity}")
@@ -98,9 +100,11 @@ def short_taylor(tmp_path, nprocs, name, viscosity="monaghan", correction="no"):
     head = text.split("# stop once the bar is at rest")[0]
     script.write_text(head.replace("../../potentials/iron.sphexlo", IRON) +
                       f"run 150\nwrite_dump all custom {name}.dump {TAYLOR_STATE} "
-                      "modify sort id format float %.17g\n")
-    run_lmp(str(script), workdir=tmp_path, nprocs=nprocs)
-    return read_dump(tmp_path / f"{name}.dump", packed=False)
+                      "modify sort id format float %.17g\n"
+                      "print \"EARLY time $(v_time:%.10e) balance $(v_balance:%.10e)\"\n")
+    out = run_lmp(str(script), workdir=tmp_path, nprocs=nprocs).output
+    frame = read_dump(tmp_path / f"{name}.dump", packed=False)
+    return (frame, out) if output else frame
 
 
 @pytest.mark.parametrize("correction", ["no", "conservative"])
@@ -120,13 +124,27 @@ def test_taylor_with_wall_on_one_and_two_ranks(tmp_path, correction):
 
 
 def test_taylor_early_time_regression(tmp_path):
-    """Regression against numbers stored from this implementation (first 150 steps of
-    the reference Taylor run): lowest height, mean axial velocity, peak density and
-    peak plastic strain, each to 1e-6 relative. The loose physical check: the impact
-    face density jump for the 221 m/s rigid-wall Hugoniot, rho0 Us/(Us - up) with
-    Us = 3630 + 1.8 * 221 m/s, is 8334 kg/m^3; the SPH peak may not exceed it by more
-    than 10 % (the viscous overshoot of a captured shock)."""
-    r = short_taylor(tmp_path, 1, "reg")
+    """REGRESSION TEST (golden values): numbers stored from this implementation for the
+    first 150 steps of the reference Taylor run (lowest height, mean axial velocity, peak
+    density, peak plastic strain, each to 1e-6 relative). It fails on any change of the
+    results, right or wrong: re-measure REGRESSION below when the scheme changes on
+    purpose, and say so in the commit.
+
+    Beside it, bounds from physics that any correct scheme meets:
+
+    * energy: kinetic + internal energy + work on the wall stays the impact's, to 0.5 %
+      (the EARLY line's balance; the contact wall does no net work);
+    * the impact face went plastic: the peak density lies above that of the Hugoniot
+      elastic limit, rho0 (1 + sigma_HEL / (K + 4G/3)) with sigma_HEL = Y0 (1 - nu) /
+      (1 - 2 nu), K = rho0 c0^2, nu = (3K - 2G) / (2 (3K + G)): 7879 kg/m^3 for
+      ArmcoIron, since the elastic impact stress rho0 c_L up = 9 GPa is far above the
+      elastic limit (0.79 GPa);
+    * and below the 1-D rigid-wall shock state, rho0 Us / (Us - up) with Us = c0 + s up
+      = 4028 m/s: 8334 kg/m^3, which lateral release in 3-D only lowers (measured:
+      7935.6);
+    * plastic strain has appeared, and the bar is slowed down but not stopped (mean
+      axial velocity between -221 m/s and 0)."""
+    r, out = short_taylor(tmp_path, 1, "reg", output=True)
     measured = {
         "zmin": r["z"].min(),
         "vz_mean": r["vz"].mean(),
@@ -137,8 +155,19 @@ def test_taylor_early_time_regression(tmp_path):
     stored = REGRESSION
     for key, value in stored.items():
         assert measured[key] == pytest.approx(value, rel=1e-6), key
-    us = 3630.0 + 1.8 * 221.0
-    assert measured["rho_max"] < 1.10 * 7850.0 * us / (us - 221.0)
+    rho0, c0, s, shear, yield0, up = 7850.0, 3630.0, 1.8, 80.0e9, 0.6e9, 221.0
+    bulk = rho0 * c0**2
+    nu = (3.0 * bulk - 2.0 * shear) / (2.0 * (3.0 * bulk + shear))
+    sigma_hel = yield0 * (1.0 - nu) / (1.0 - 2.0 * nu)
+    rho_hel = rho0 * (1.0 + sigma_hel / (bulk + 4.0 * shear / 3.0))
+    us = c0 + s * up
+    rho_shock = rho0 * us / (us - up)
+    assert rho_hel < measured["rho_max"] < rho_shock, (rho_hel, measured["rho_max"], rho_shock)
+    assert measured["epsp_max"] > 0.0
+    assert -up < measured["vz_mean"] < 0.0
+    early = [line.split() for line in out.splitlines() if line.startswith("EARLY ")][-1]
+    balance = float(early[early.index("balance") + 1])
+    assert abs(balance) < 0.005, f"energy balance {balance:+.3%} after 150 steps"
 
 
 # measured with this implementation (contact walls that keep approaching particles), 1 rank
