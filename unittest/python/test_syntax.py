@@ -37,8 +37,10 @@ SETUP_MOLECULE = [c.replace("atom_style atomic", "atom_style bond") for c in SET
 STYLES = {
     "pair_sph_exlo": (SETUP_MOLECULE, "pair_style sph/exlo 1.2e-3"),
     "pair_sph_exlo_rz": (SETUP_RZ, "pair_style sph/exlo/rz 1.2e-3"),
-    "fix_sph_exlo": (SETUP_3D + PAIR, "fix int all sph/exlo"),
-    "fix_wall_sph_exlo": (SETUP_3D + PAIR + ["fix int all sph/exlo"], "fix w all wall/sph/exlo zlo 0.0"),
+    # dtmin and dtmax need cfl: the command gives it first
+    "fix_sph_exlo": (SETUP_3D + PAIR, "fix int all sph/exlo cfl 0.3"),
+    "fix_wall_sph_exlo": ([c.replace("units si", "units si\nboundary p p s") for c in SETUP_3D]
+                          + PAIR + ["fix int all sph/exlo"], "fix w all wall/sph/exlo zlo 0.0"),
     "compute_sph_exlo_footprint": (SETUP_3D + PAIR + ["fix int all sph/exlo"],
                                    "compute f all sph/exlo/footprint z 0.0 1.0e-3"),
 }
@@ -114,8 +116,7 @@ def fill(required, first=None):
 def accepts(setup, command):
     lmp = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:
-        for c in setup:
-            lmp.command(c)
+        lmp.commands_string("\n".join(setup))
         try:
             lmp.command(command)
             return True
