@@ -31,6 +31,7 @@ import argparse
 import csv
 import math
 import os
+import shutil
 import sys
 import tempfile
 from fractions import Fraction
@@ -348,6 +349,11 @@ def write_outputs(rows, mpi, out):
         add_errors(rows)
         write_csv(rows, os.path.join(out, "speed_accuracy.csv"))
         plot(rows, os.path.join(out, "speed_accuracy.png"))
+        # the benchmark page shows the same plot: keep its copy the one of bench/results
+        results = os.path.join(os.path.dirname(os.path.abspath(__file__)), "results")
+        if os.path.abspath(out) == results:
+            shutil.copyfile(os.path.join(out, "speed_accuracy.png"),
+                            os.path.join(results, "..", "..", "doc", "src", "img", "speed_accuracy.png"))
         with open(os.path.join(out, "speed_accuracy.md"), "w") as f:
             f.write(markdown(rows))
     if mpi:

@@ -172,3 +172,15 @@ def test_equations_render_offline(html):
             remote = [s for s in re.findall(r'<script[^>]*\ssrc="([^"]+)"', read(html / name))
                       if re.match(r"(https?:)?//", s)]
             assert not remote, f"{name} loads scripts from the network: {remote}"
+
+
+def test_plots_of_the_pages_are_those_of_bench_results():
+    """A plot that both the documentation and bench/results hold is the same file (the
+    benchmark scripts write both), so the page cannot show an older measurement."""
+    images = os.path.join(DOC_SRC, "img")
+    results = os.path.join(REPO, "bench", "results")
+    shared = sorted(set(os.listdir(images)) & set(os.listdir(results)))
+    assert "speed_accuracy.png" in shared
+    for name in shared:
+        with open(os.path.join(images, name), "rb") as a, open(os.path.join(results, name), "rb") as b:
+            assert a.read() == b.read(), f"doc/src/img/{name} differs from bench/results/{name}"
