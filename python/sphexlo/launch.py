@@ -196,7 +196,8 @@ def run_lmp(input_file, variables=None, workdir=None, nprocs=1, plugin=None, mea
     Parameters
     ----------
     input_file : str or path-like
-        LAMMPS input script (run unchanged).
+        LAMMPS input script (run unchanged); a relative path is taken in ``workdir``
+        if that is given.
     variables : dict, optional
         ``-var NAME VALUE`` overrides (values converted with ``str``; a value with
         blanks is one argument, e.g. further keywords for a string of the script).
@@ -223,7 +224,10 @@ def run_lmp(input_file, variables=None, workdir=None, nprocs=1, plugin=None, mea
     -------
     Result
     """
-    input_file = os.path.abspath(os.fspath(input_file))
+    input_file = os.fspath(input_file)
+    if workdir is not None and not os.path.isabs(input_file):
+        input_file = os.path.join(os.fspath(workdir), input_file)
+    input_file = os.path.abspath(input_file)
     workdir = os.fspath(workdir) if workdir is not None else os.path.dirname(input_file)
     cmd = lmp_command() + ["-in", input_file, "-log", "none", "-nocite"]
     for name, value in (variables or {}).items():
