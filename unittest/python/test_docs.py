@@ -184,3 +184,13 @@ def test_plots_of_the_pages_are_those_of_bench_results():
     for name in shared:
         with open(os.path.join(images, name), "rb") as a, open(os.path.join(results, name), "rb") as b:
             assert a.read() == b.read(), f"doc/src/img/{name} differs from bench/results/{name}"
+
+
+def test_our_pages_are_linked_with_doc_not_with_the_web_manual():
+    """A link to the LAMMPS web manual names a LAMMPS page, never one of ours (those are
+    linked with :doc:, so that they point at this manual's version)."""
+    ours = {name[:-4] for name in os.listdir(DOC_SRC) if name.endswith(".rst")}
+    for name in sorted(ours):
+        text = read(os.path.join(DOC_SRC, name + ".rst"))
+        for target in re.findall(r"docs\.lammps\.org/([A-Za-z0-9_]+)\.html", text):
+            assert target not in ours, f"{name}.rst links to docs.lammps.org/{target}.html: use :doc:`{target}`"
