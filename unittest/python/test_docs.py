@@ -194,3 +194,24 @@ def test_our_pages_are_linked_with_doc_not_with_the_web_manual():
         text = read(os.path.join(DOC_SRC, name + ".rst"))
         for target in re.findall(r"docs\.lammps\.org/([A-Za-z0-9_]+)\.html", text):
             assert target not in ours, f"{name}.rst links to docs.lammps.org/{target}.html: use :doc:`{target}`"
+
+
+STYLE_PAGES = ["pair_sph_exlo", "pair_sph_exlo_rz", "fix_sph_exlo", "fix_wall_sph_exlo",
+               "compute_sph_exlo_atom", "compute_sph_exlo_footprint"]
+
+
+@pytest.mark.parametrize("page", STYLE_PAGES)
+def test_style_page_has_the_manual_form_and_size(page):
+    """A style page has LAMMPS's sections in LAMMPS's order, no other section, and at most
+    2000 words of RST (markup and references included); measurements belong on the
+    validation and benchmark pages, design on developer.rst."""
+    text = read(os.path.join(DOC_SRC, page + ".rst"))
+    words = len(text.split())
+    assert words <= 2000, f"{page}.rst has {words} words"
+    sections = re.findall(r'^([A-Z][^\n]*)\n"{4,}\n', text, re.M)
+    order = ["Syntax", "Examples", "Description"]
+    assert sections[:3] == order, sections
+    rest = sections[3:]
+    allowed = ("Restart", "Mixing", "Output", "Citation", "Restrictions", "Related commands", "Default")
+    assert all(s.startswith(allowed) for s in rest), f"{page}.rst: sections beyond the manual's: {rest}"
+    assert rest[-2:] == ["Related commands", "Default"], rest
