@@ -203,9 +203,9 @@ def test_taylor_reference_run(tmp_path, viscosity):
     assert 20.0 < values["length_mm"] < 27.0  # shortened, and not through the wall
 
     # the MDAnalysis post-processing of the dump agrees with LAMMPS's own measure
-    from sphexlo import taylor
+    from sphexlo import dumps, taylor
 
-    positions, _ = taylor.read_dump(str(tmp_path / "final.dump"))
+    positions = dumps.read_dump(str(tmp_path / "final.dump"))["x"]
     result = taylor.metrics(positions, 1.0e-3)
     assert result["length"] * 1e3 == pytest.approx(values["length_mm"], abs=1e-3)
     assert result["footprint"] * 1e3 == pytest.approx(values["footprint_mm"], abs=1e-3)
