@@ -106,3 +106,25 @@ def test_mypy_is_clean_on_the_package():
                          cwd=root, capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stdout[-4000:] + out.stderr[-2000:]
     assert os.path.isfile(os.path.join(root, "python", "sphexlo", "py.typed"))
+
+
+def test_progress_reads_the_step_with_the_integer_size_of_lammps(lmp):
+    """The progress thread of sphexlo.run reads ntimestep and atimestep as LAMMPS's
+    bigint, whose size LAMMPS reports (8 bytes in the default smallbig build): after a
+    run it gives the step that LAMMPS gives."""
+    import ctypes
+
+    from sphexlo.run import _Watcher
+
+    for c in ["units si", "atom_style atomic", "lattice sc 1.0e-3", "region box block 0 2 0 2 0 2",
+              "create_box 1 box", "create_atoms 1 box", "mass 1 7.85e-6",
+              "pair_style sph/exlo 1.2e-3", f"pair_coeff * * {IRON} ArmcoIron",
+              "fix int all sph/exlo", "run 7", "reset_timestep 5000000000 time 1.0e-3", "run 3"]:
+        lmp.command(c)
+    watcher = _Watcher(lmp, lambda progress: None, 1.0, None)
+    size = lmp.extract_setting("bigint")
+    assert ctypes.sizeof(watcher.bigint) == size
+    progress = watcher.sample()
+    # above 2^32: a 4-byte read of the 8-byte step would give another number
+    assert progress.step == lmp.extract_global("ntimestep") == 5000000003
+    assert progress.time == pytest.approx(lmp.get_thermo("time"), rel=1e-12)
