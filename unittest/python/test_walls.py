@@ -326,3 +326,24 @@ def test_contact_wall_puts_back_particles_that_slip_through(tmp_path):
     assert values["reflected"] > 0
     assert "crossed a contact wall" in out and "were reflected" in out
     assert read_dump(tmp_path / "final.dump", packed=False)["z"].min() >= 0.0
+
+
+def test_contact_wall_puts_back_what_a_fast_piston_passes(lmp):
+    """A piston that moves 20 km/s into a block passes the lowest layers within one step
+    (the time step follows the material's signal speed, not the wall's). A contact wall
+    must put those particles back in front of it and count them: whole layers of
+    4 x 4 particles."""
+    for command in [
+        "units si", "boundary s s s", "atom_style atomic", "atom_modify map array",
+        "lattice sc 1.0e-3 origin 0.5 0.5 0.5", "region box block -4 4 -4 4 0 10",
+        "create_box 1 box", "region blk block -2 2 -2 2 0 4", "create_atoms 1 region blk",
+        "mass 1 7.85e-6", "neighbor 2.0e-4 bin", "pair_style sph/exlo 1.5e-3",
+        # the put-back is a hard reflection that the energy watchdog rightly flags
+        f"pair_coeff * * {IRON} ArmcoIron", "fix int all sph/exlo cfl 0.3 energy_check off",
+        "fix w all wall/sph/exlo zlo 0.0", "run 3", "unfix w",
+        "fix w all wall/sph/exlo zlo 0.0 velocity 20000.0", "run 1"]:
+        lmp.command(command)
+    reflected = lmp.extract_fix("w", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, 2)
+    assert reflected > 0 and reflected % 16 == 0
+    z = lmp.numpy.extract_atom("x")[: lmp.extract_setting("nlocal"), 2]
+    assert z.min() > 0.0
