@@ -16,6 +16,8 @@ import warnings
 
 import numpy as np
 
+from typing import Optional, Sequence
+
 from . import __version__, plugin_dir, potentials_dir
 
 
@@ -436,7 +438,7 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
     print(f"sphexlo: warning: {message}", file=sys.stderr)
 
 
-def main(argv=None):
+def main(argv: Optional[Sequence[str]] = None) -> int:
     """Entry point of the ``sphexlo`` command.
 
     Parameters

@@ -20,7 +20,7 @@ and returns its output; :func:`loop_time`, :func:`loop_times`, :func:`section_ti
 from __future__ import annotations
 
 import os
-from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -189,8 +189,11 @@ command : list of str
 """
 
 
-def run_lmp(input_file, variables=None, workdir=None, nprocs=1, plugin=None, measure=False,
-            args=(), check=True, timeout=None, progress=None):
+def run_lmp(input_file: PathLike, variables: Optional[Mapping[str, Any]] = None,
+            workdir: Optional[PathLike] = None, nprocs: int = 1, plugin: Optional[PathLike] = None,
+            measure: bool = False, args: Sequence[str] = (), check: bool = True,
+            timeout: Optional[float] = None,
+            progress: Optional[Callable[[str], None]] = None) -> "Result":
     """Run an input script with the LAMMPS binary in a subprocess.
 
     Parameters

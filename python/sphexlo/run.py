@@ -29,7 +29,9 @@ import threading
 import time as _time
 import weakref
 from collections import namedtuple
-from typing import Any
+from typing import Any, Callable, Dict, Mapping, Optional, Sequence, TextIO, Union
+
+PathLike = Union[str, "os.PathLike[str]"]
 
 import numpy as np
 
@@ -74,7 +76,8 @@ def _variable_value(text, name):
         return None
 
 
-def replace_pair_coeff(text, material_file=None, materials=None):
+def replace_pair_coeff(text: str, material_file: Optional[str] = None,
+                       materials: Union[str, Sequence[str], None] = None) -> str:
     """Rewrite the ``pair_coeff * * FILE NAME ...`` commands of an input script.
 
     Parameters
@@ -119,7 +122,7 @@ def replace_pair_coeff(text, material_file=None, materials=None):
     return result
 
 
-def text_progress(stream=None):
+def text_progress(stream: Optional[TextIO] = None) -> Any:
     """A progress callback that writes one status line per call.
 
     Parameters
@@ -147,7 +150,8 @@ def text_progress(stream=None):
             stream.write(line + "\n")
         stream.flush()
 
-    callback.finish = (lambda: (stream.write("\n"), stream.flush())) if tty else (lambda: None)
+    callback.finish = (  # type: ignore[attr-defined]
+        (lambda: (stream.write("\n"), stream.flush())) if tty else (lambda: None))
     return callback
 
 
@@ -277,8 +281,11 @@ class Scene:
     that leaves Python without ``MPI_Finalize`` would end the other ranks at once.
     """
 
-    def __init__(self, input_file, variables=None, workdir=None, log=None, material_file=None,
-                 materials=None, screen=False, end_time=None, cmdargs=()):
+    def __init__(self, input_file: PathLike, variables: Optional[Mapping[str, Any]] = None,
+                 workdir: Optional[PathLike] = None, log: Optional[str] = None,
+                 material_file: Optional[str] = None,
+                 materials: Union[str, Sequence[str], None] = None, screen: bool = False,
+                 end_time: Optional[float] = None, cmdargs: Sequence[str] = ()) -> None:
         self.input_file = _input_in(os.path.abspath(os.fspath(input_file)))
         self.variables = dict(variables or {})
         self.workdir = os.path.abspath(os.fspath(workdir)) if workdir is not None else \
@@ -300,10 +307,10 @@ class Scene:
                 end_time = _variable_value(self._text, "t_end")
         self.end_time = end_time
         #: the ``lammps.lammps`` instance of the last run (None before :meth:`run`)
-        self.lmp = None
+        self.lmp: Any = None
         #: wall-clock seconds of the last run
-        self.wall_time = None
-        self._fields = None
+        self.wall_time: Optional[float] = None
+        self._fields: Any = None
 
     # ------------------------------------------------------------------ running
 
@@ -316,7 +323,7 @@ class Scene:
             args += ["-var", str(name)] + [str(v) for v in values]
         return args + self.cmdargs
 
-    def run(self, progress=None, interval=1.0):
+    def run(self, progress: Any = None, interval: float = 1.0) -> "Scene":
         """Run the input script from the start in a new LAMMPS instance.
 
         Parameters
@@ -386,7 +393,7 @@ class Scene:
         if self.lmp is None:
             raise RuntimeError("the scene has not been run (call run() first)")
 
-    def close(self):
+    def close(self) -> None:
         """Close the LAMMPS instance of the last run (done by ``with`` on exit)."""
         if self.lmp is not None:
             self.lmp.close()
@@ -403,13 +410,13 @@ class Scene:
     # ------------------------------------------------------------------ results
 
     @property
-    def step(self):
+    def step(self) -> int:
         """Current time step number of the finished run (int)."""
         self._require_run()
         return int(self.lmp.extract_global("ntimestep"))
 
     @property
-    def time(self):
+    def time(self) -> float:
         """Simulated time at the end of the run (time units of the input)."""
         self._require_run()
         lmp = self.lmp
@@ -418,12 +425,12 @@ class Scene:
                 * lmp.extract_global("dt"))
 
     @property
-    def natoms(self):
+    def natoms(self) -> int:
         """Number of atoms (particles) of the finished run."""
         self._require_run()
         return int(self.lmp.get_natoms())
 
-    def variable(self, name):
+    def variable(self, name: str) -> Any:
         """Value of an equal-style (or string) variable of the finished run.
 
         Parameters
@@ -439,7 +446,7 @@ class Scene:
         self._require_run()
         return self.lmp.extract_variable(name)
 
-    def fields(self):
+    def fields(self) -> Dict[str, Any]:
         """Per-atom SPH fields at the end of the run, sorted by atom ID.
 
         The scene defines ``compute sphexlo_fields all sph/exlo/atom`` with every field
@@ -497,7 +504,7 @@ class Scene:
         self._fields = (step, result)
         return result
 
-    def energies(self):
+    def energies(self) -> Dict[str, Any]:
         """Global energies against time, from the thermo output in the log file.
 
         Reads the log with :func:`sphexlo.logs.energy_history`: the columns
@@ -546,7 +553,8 @@ def _input_in(path):
     return path
 
 
-def run(input_file, variables=None, progress=None, **kwargs):
+def run(input_file: PathLike, variables: Optional[Mapping[str, Any]] = None, progress: Any = None,
+        **kwargs: Any) -> "Scene":
     """Run an input script and return the finished :class:`Scene`.
 
     Parameters
