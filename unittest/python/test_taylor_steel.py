@@ -22,11 +22,17 @@ def taylor_line(out):
 
 
 def steel_keys():
-    """Key/value pairs of the eos and strength lines of Steel42CrMo4."""
+    """Key/value pairs of the eos and strength lines of the block Steel42CrMo4 (the file
+    also holds Steel42CrMo4-athermal)."""
     text = re.sub(r"#.*", "", open(STEEL).read())
     keys = {}
+    block = None
     for line in text.splitlines():
         words = line.split()
+        if words[:1] == ["material"]:
+            block = words[1]
+        if block != "Steel42CrMo4":
+            continue
         if words and words[0] in ("density", "eos", "strength"):
             if words[0] == "density":
                 keys["density"] = float(words[1])
