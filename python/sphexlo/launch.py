@@ -17,8 +17,16 @@ and returns its output; :func:`loop_time`, :func:`loop_times`, :func:`section_ti
 :func:`print_values` parse that output.
 """
 
+from __future__ import annotations
+
+import os
+from typing import Any, Callable, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+PathLike = Union[str, "os.PathLike[str]"]
+
 import os
 import re
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -27,7 +35,7 @@ import time
 from collections import namedtuple
 
 
-def binary():
+def binary() -> str:
     """Path of the real LAMMPS executable of the ``lammps`` wheel.
 
     Returns
@@ -49,6 +57,34 @@ def binary():
         raise FileNotFoundError(f"sphexlo-lmp: no LAMMPS executable at {path} (the lammps "
                                 "wheel ships it; a LAMMPS built by hand has its own lmp)")
     return path
+
+
+def lmp_command() -> List[str]:
+    """The LAMMPS command line of :func:`run_lmp`: ``$SPHEXLO_LMP`` if set (for example the
+    ``lmp`` of a LAMMPS built with Open MPI, run in the environment as it is), else the
+    binary of the ``lammps`` wheel (:func:`binary`).
+
+    Returns
+    -------
+    list of str
+    """
+    if os.environ.get("SPHEXLO_LMP"):
+        return shlex.split(os.environ["SPHEXLO_LMP"])
+    return [binary()]
+
+
+def mpirun_command() -> List[str]:
+    """The MPI launcher of :func:`run_lmp`: ``$SPHEXLO_MPIRUN`` if set (for example
+    ``mpirun.openmpi --oversubscribe``; it must match the MPI of the LAMMPS run), else the
+    ``mpirun`` of this Python environment.
+
+    Returns
+    -------
+    list of str
+    """
+    if os.environ.get("SPHEXLO_MPIRUN"):
+        return shlex.split(os.environ["SPHEXLO_MPIRUN"])
+    return [os.path.join(os.path.dirname(sys.executable), "mpirun")]
 
 
 def _mpi_library_dir():
@@ -73,7 +109,8 @@ def _plugin_dirs():
     return [str(ep.load()()) for ep in eps]
 
 
-def environment(plugin=None, base=None):
+def environment(plugin: Optional[PathLike] = None,
+                base: Optional[Mapping[str, str]] = None) -> Dict[str, str]:
     """The environment the real LAMMPS binary needs, as the wheel's launcher sets it.
 
     Parameters
@@ -108,7 +145,7 @@ def environment(plugin=None, base=None):
     return env
 
 
-def main(argv=None):
+def main(argv: Optional[Sequence[str]] = None) -> int:
     """Entry point of ``sphexlo-lmp``: exec the LAMMPS binary with the arguments.
 
     Parameters
@@ -152,14 +189,18 @@ command : list of str
 """
 
 
-def run_lmp(input_file, variables=None, workdir=None, nprocs=1, plugin=None, measure=False,
-            args=(), check=True, timeout=None, progress=None):
+def run_lmp(input_file: PathLike, variables: Optional[Mapping[str, Any]] = None,
+            workdir: Optional[PathLike] = None, nprocs: int = 1, plugin: Optional[PathLike] = None,
+            measure: bool = False, args: Sequence[str] = (), check: bool = True,
+            timeout: Optional[float] = None,
+            progress: Optional[Callable[[str], None]] = None) -> "Result":
     """Run an input script with the LAMMPS binary in a subprocess.
 
     Parameters
     ----------
     input_file : str or path-like
-        LAMMPS input script (run unchanged).
+        LAMMPS input script (run unchanged); a relative path is taken in ``workdir``
+        if that is given.
     variables : dict, optional
         ``-var NAME VALUE`` overrides (values converted with ``str``; a value with
         blanks is one argument, e.g. further keywords for a string of the script).
@@ -186,15 +227,20 @@ def run_lmp(input_file, variables=None, workdir=None, nprocs=1, plugin=None, mea
     -------
     Result
     """
-    input_file = os.path.abspath(os.fspath(input_file))
+    input_file = os.fspath(input_file)
+    if workdir is not None and not os.path.isabs(input_file):
+        input_file = os.path.join(os.fspath(workdir), input_file)
+    input_file = os.path.abspath(input_file)
     workdir = os.fspath(workdir) if workdir is not None else os.path.dirname(input_file)
-    cmd = [binary(), "-in", input_file, "-log", "none", "-nocite"]
+    cmd = lmp_command() + ["-in", input_file, "-log", "none", "-nocite"]
     for name, value in (variables or {}).items():
         cmd += ["-var", str(name), str(value)]
     cmd += list(args)
     if nprocs > 1:
-        cmd = [os.path.join(os.path.dirname(sys.executable), "mpirun"), "-np", str(nprocs)] + cmd
-    env = environment(plugin=plugin)
+        cmd = mpirun_command() + ["-np", str(nprocs)] + cmd
+    # a LAMMPS of one's own ($SPHEXLO_LMP) runs in the environment given to it
+    own = bool(os.environ.get("SPHEXLO_LMP")) and plugin is None
+    env = dict(os.environ) if own else environment(plugin=plugin)
     usage = None
     if measure:
         usage = tempfile.NamedTemporaryFile("r", suffix=".time")
@@ -221,7 +267,7 @@ def run_lmp(input_file, variables=None, workdir=None, nprocs=1, plugin=None, mea
             os.remove(os.path.join(directory, "sphexloplugin.so"))
             os.rmdir(directory)
     if check and proc.returncode != 0:
-        tail = "\n".join(proc.stdout.splitlines()[-15:])
+        tail = "\n".join(proc.stdout.splitlines()[-40:])
         raise RuntimeError(f"{' '.join(cmd)} failed (exit status {proc.returncode}):\n{tail}")
     return Result(proc.stdout, wall, peak, cpu, proc.returncode, cmd)
 
@@ -253,7 +299,7 @@ def _run_streamed(cmd, workdir, env, timeout, progress):
 _LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms")
 
 
-def loop_time(output, index=0):
+def loop_time(output: str, index: int = 0) -> Tuple[float, int, int]:
     """(loop seconds, steps, atoms) of one run of a LAMMPS output.
 
     Parameters
@@ -274,7 +320,7 @@ def loop_time(output, index=0):
     return float(seconds), int(steps), int(atoms)
 
 
-def loop_times(output):
+def loop_times(output: str) -> List[Tuple[float, int, int]]:
     """(loop seconds, steps, atoms) of every run of a LAMMPS output or log, in order.
 
     An input often ends with ``run 0`` to evaluate its results; its zero-step loop is
@@ -294,7 +340,7 @@ def loop_times(output):
     return [(float(s), int(n), int(a)) for s, n, a in _LOOP.findall(output)]
 
 
-def section_time(output, section, index=0):
+def section_time(output: str, section: str, index: int = 0) -> float:
     """Seconds of one section (``Pair``, ``Neigh`` ...) of the timing breakdown of a run.
 
     Parameters
@@ -318,7 +364,7 @@ def section_time(output, section, index=0):
     return float(values[index][1])
 
 
-def print_values(output, tag):
+def print_values(output: str, tag: str) -> Dict[str, float]:
     """The ``NAME VALUE`` pairs of the last line that starts with ``tag`` (the result
     lines of the examples: ``TAYLOR length_mm 23.1 ...``), as floats.
 

@@ -85,8 +85,8 @@ PairSPHExloRZ::~PairSPHExloRZ()
 
 /* ----------------------------------------------------------------------
    pair_style sph/exlo/rz h keyword value ...
-   the keywords kernel, alpha, beta, eta of sph/exlo, plus hoop exact|kernel and
-   axis_dt yes|no
+   the keywords kernel, viscosity, alpha, beta, eta, tension and isolated of
+   sph/exlo, plus hoop exact|kernel and axis_dt yes|no
 ------------------------------------------------------------------------- */
 
 void PairSPHExloRZ::settings(int narg, char **arg)
@@ -123,7 +123,7 @@ void PairSPHExloRZ::settings(int narg, char **arg)
                key == "artificial_stress" || key == "contact") {
       error->all(FLERR,
                  "{}: keyword {} of pair_style sph/exlo is not available in axisymmetry "
-                 "(supported: kernel, viscosity, alpha, beta, eta, isolated, hoop, axis_dt)",
+                 "(supported: kernel, viscosity, alpha, beta, eta, tension, isolated, hoop, axis_dt)",
                  cmd, key);
     } else {
       error->all(FLERR, "{}: unknown keyword {}", cmd, key);

@@ -28,7 +28,8 @@ import re
 
 import pytest
 
-from conftest import REPO, run_lmp
+from conftest import REPO
+from sphexlo.launch import run_lmp
 
 EXAMPLE = os.path.join(REPO, "examples", "taylor-3d")
 
@@ -46,8 +47,8 @@ def taylor_never_pulling(tmp_path, speed, refine):
     text = text[: anvil.end()] + guard + text[anvil.end():]
     script = tmp_path / "in.taylor3d"
     script.write_text(text)
-    out = run_lmp(str(script), variables={"speed": speed, "refine": refine,
-                                          "dumpfile": tmp_path / "dump.taylor3d"}, cwd=EXAMPLE)
+    out = run_lmp(str(script), {"speed": speed, "refine": refine,
+                                "dumpfile": tmp_path / "dump.taylor3d"}, workdir=EXAMPLE).output
     line = next(line for line in out.splitlines() if line.startswith("TAYLOR "))
     words = line.split()[1:]
     return {key: float(value) for key, value in zip(words[::2], words[1::2])}

@@ -15,7 +15,6 @@ REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 DOC = os.path.join(REPO, "doc")
 DOC_SRC = os.path.join(DOC, "src")
 PACKAGE = os.path.join(REPO, "python", "sphexlo")
-PLUGIN = os.path.join(REPO, "src", "SPH-EXLO", "sph_exlo_plugin.cpp")
 
 
 # Imported first by the Python that runs Sphinx (through PYTHONPATH): every socket
@@ -64,11 +63,17 @@ def toctree_pages(index_html):
 
 
 def plugin_styles():
-    """(style, name) of every style that the plugin registers, e.g. ("pair", "sph/exlo")."""
-    text = read(PLUGIN)
-    # the rows of the style table: {"pair", "sph/exlo", "info ...", ...}
-    styles = re.findall(r'\{\s*"(pair|fix|compute)",\s*"([^"]+)",', text)
-    assert styles, f"no style registrations found in {PLUGIN}"
+    """(style, name) of every style that the plugin registers, e.g. ("pair", "sph/exlo"),
+    as a LAMMPS instance with the plugin lists them."""
+    import sphexlo
+
+    lmp = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    try:
+        styles = [(style, name) for style, name in lmp.available_plugins(None)
+                  if style in ("pair", "fix", "compute") and "sph/exlo" in name]
+    finally:
+        lmp.close()
+    assert styles, "the plugin registers no styles"
     return styles
 
 
@@ -167,3 +172,46 @@ def test_equations_render_offline(html):
             remote = [s for s in re.findall(r'<script[^>]*\ssrc="([^"]+)"', read(html / name))
                       if re.match(r"(https?:)?//", s)]
             assert not remote, f"{name} loads scripts from the network: {remote}"
+
+
+def test_plots_of_the_pages_are_those_of_bench_results():
+    """A plot that both the documentation and bench/results hold is the same file (the
+    benchmark scripts write both), so the page cannot show an older measurement."""
+    images = os.path.join(DOC_SRC, "img")
+    results = os.path.join(REPO, "bench", "results")
+    shared = sorted(set(os.listdir(images)) & set(os.listdir(results)))
+    assert "speed_accuracy.png" in shared
+    for name in shared:
+        with open(os.path.join(images, name), "rb") as a, open(os.path.join(results, name), "rb") as b:
+            assert a.read() == b.read(), f"doc/src/img/{name} differs from bench/results/{name}"
+
+
+def test_our_pages_are_linked_with_doc_not_with_the_web_manual():
+    """A link to the LAMMPS web manual names a LAMMPS page, never one of ours (those are
+    linked with :doc:, so that they point at this manual's version)."""
+    ours = {name[:-4] for name in os.listdir(DOC_SRC) if name.endswith(".rst")}
+    for name in sorted(ours):
+        text = read(os.path.join(DOC_SRC, name + ".rst"))
+        for target in re.findall(r"docs\.lammps\.org/([A-Za-z0-9_]+)\.html", text):
+            assert target not in ours, f"{name}.rst links to docs.lammps.org/{target}.html: use :doc:`{target}`"
+
+
+STYLE_PAGES = ["pair_sph_exlo", "pair_sph_exlo_rz", "fix_sph_exlo", "fix_wall_sph_exlo",
+               "compute_sph_exlo_atom", "compute_sph_exlo_footprint"]
+
+
+@pytest.mark.parametrize("page", STYLE_PAGES)
+def test_style_page_has_the_manual_form_and_size(page):
+    """A style page has LAMMPS's sections in LAMMPS's order, no other section, and at most
+    2000 words of RST (markup and references included); measurements belong on the
+    validation and benchmark pages, design on developer.rst."""
+    text = read(os.path.join(DOC_SRC, page + ".rst"))
+    words = len(text.split())
+    assert words <= 2000, f"{page}.rst has {words} words"
+    sections = re.findall(r'^([A-Z][^\n]*)\n"{4,}\n', text, re.M)
+    order = ["Syntax", "Examples", "Description"]
+    assert sections[:3] == order, sections
+    rest = sections[3:]
+    allowed = ("Restart", "Mixing", "Output", "Citation", "Restrictions", "Related commands", "Default")
+    assert all(s.startswith(allowed) for s in rest), f"{page}.rst: sections beyond the manual's: {rest}"
+    assert rest[-2:] == ["Related commands", "Default"], rest

@@ -22,7 +22,9 @@ import numpy as np
 import pytest
 from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_SCALAR, LMP_TYPE_VECTOR
 
-from conftest import IRON, REPO, run_lmp, read_dump
+from conftest import IRON, REPO
+from sphexlo.dumps import read_dump
+from sphexlo.launch import run_lmp
 
 DX = 1.0e-3
 M1 = 7850.0 * DX**3    # mass of one particle
@@ -297,10 +299,10 @@ def test_ranks_newton_and_restart(tmp_path):
         + "run 200\n" + RANKS_DUMP.format())
 
     def run(script, name, px=1, newton="on"):
-        out = run_lmp(str(tmp_path / script), px, {"out": tmp_path / f"{name}.dump",
-                                                  "px": px, "newton": newton}, cwd=tmp_path)
+        out = run_lmp(str(tmp_path / script), {"out": tmp_path / f"{name}.dump",
+                                                  "px": px, "newton": newton}, workdir=tmp_path, nprocs=px).output
         heats = [l for l in out.splitlines() if l.startswith("HEAT")]
-        snapshot = read_dump(tmp_path / f"{name}.dump")
+        snapshot = read_dump(tmp_path / f"{name}.dump", packed=False)
         order = np.lexsort((snapshot["f_site[3]"], snapshot["f_site[2]"], snapshot["f_site[1]"]))
         result = {key: column[order] for key, column in snapshot.items()}
         result["heat"] = np.array([float(v) for v in heats[-1].split()[1:]])
@@ -310,7 +312,7 @@ def test_ranks_newton_and_restart(tmp_path):
     print("heat at the wall and between the blocks (J):", ref["heat"])
     assert ref["heat"][0] > 0.0 and ref["heat"][1] > 0.0, "both frictions must have acted"
     others = {"two": run("in.full", "two", px=2), "off": run("in.full", "off", newton="off")}
-    run_lmp(str(tmp_path / "in.first"), 1, {"px": 1, "newton": "on"}, cwd=tmp_path)
+    run_lmp(str(tmp_path / "in.first"), {"px": 1, "newton": "on"}, workdir=tmp_path)
     others["split"] = run("in.second", "split")
     for name, other in others.items():
         for column, scale_column in (("x", "x"), ("z", "z"), ("vx", "vx"), ("vz", "vx"),
@@ -335,7 +337,7 @@ def test_zero_friction_is_frictionless(lmp, tmp_path):
                           + "write_dump all custom ${out} id x y z vx vy vz f_int[2] modify "
                           "sort id format float %.17g\n")
         out = tmp_path / "zero.dump"
-        run_lmp(str(script), 1, {"out": out, "px": 1, "newton": "on"}, cwd=tmp_path)
+        run_lmp(str(script), {"out": out, "px": 1, "newton": "on"}, workdir=tmp_path)
         return np.loadtxt(out, skiprows=9)
 
     plain = final("", "")
@@ -377,13 +379,34 @@ def test_bad_friction_input(lmp, name, command, message):
 
 
 def test_zero_friction_with_slip_no_is_accepted(lmp):
-    """friction 0 adds no force, so an input with a variable mu also runs with slip no."""
-    for c in ["units si", "dimension 3", "boundary p p s", "atom_style atomic",
-              f"lattice sc {DX}", "region box block 0 4 0 4 0 4", "create_box 1 box",
-              "create_atoms 1 box", f"mass 1 {M1}", f"pair_style sph/exlo {1.2 * DX}",
-              f"pair_coeff * * {IRON} ArmcoIronElastic", "fix int all sph/exlo",
-              "fix w all wall/sph/exlo zlo -0.5e-3 slip no friction 0.0"]:
-        lmp.command(c)
+    """friction 0 adds no force, so an input with a variable mu also runs with slip no:
+    a block sliding (20 m/s) onto a no-slip wall (50 m/s) for 40 steps ends bit for bit
+    where the same block ends without the friction keyword."""
+    import sphexlo
+
+    def slide(instance, wall):
+        for c in ["units si", "dimension 3", "boundary p p s", "atom_style atomic",
+                  "atom_modify map array sort 0 0.0",
+                  f"lattice sc {DX}", "region box block 0 4 0 4 0 4", "create_box 1 box",
+                  "create_atoms 1 box", f"mass 1 {M1}", f"pair_style sph/exlo {1.2 * DX}",
+                  f"pair_coeff * * {IRON} ArmcoIronElastic", "fix int all sph/exlo",
+                  "velocity all set 20.0 0.0 -50.0", wall, "run 40"]:
+            instance.command(c)
+        n = instance.extract_setting("nlocal")
+        order = np.argsort(instance.numpy.extract_atom("id")[:n])
+        return (instance.numpy.extract_atom("x")[:n][order].copy(),
+                instance.numpy.extract_atom("v")[:n][order].copy())
+
+    x0, v0 = slide(lmp, "fix w all wall/sph/exlo zlo -0.5e-3 slip no friction 0.0")
+    other = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
+    try:
+        x1, v1 = slide(other, "fix w all wall/sph/exlo zlo -0.5e-3 slip no")
+    finally:
+        other.close()
+    np.testing.assert_array_equal(x0, x1)
+    np.testing.assert_array_equal(v0, v1)
+    # the wall acted: the block is slowed down normal to it and sheared along it
+    assert v0[:, 2].max() > -50.0 and v0[:, 0].min() < 20.0
 
 
 def test_friction_after_a_force_fix_warns(tmp_path):
@@ -404,7 +427,7 @@ fix w all wall/sph/exlo zlo 0.0 friction 0.3
 fix g all gravity 10.0 vector 0 0 -1
 run 0
 """)
-    out = run_lmp(str(script), 1, cwd=tmp_path)
+    out = run_lmp(str(script), workdir=tmp_path).output
     assert "fix wall/sph/exlo w: fix g (gravity) adds its forces after the wall friction" in out
 
 
@@ -420,7 +443,7 @@ def test_taylor_rz_with_anvil_friction(tmp_path):
     script.write_text(open(TAYLOR_RZ).read().replace("../../potentials/iron.sphexlo", IRON))
     results = {}
     for mu in (0.0, 0.2):
-        out = run_lmp(str(script), 1, {"mu": mu, "dumpfile": tmp_path / "dump.rz"}, cwd=tmp_path)
+        out = run_lmp(str(script), {"mu": mu, "dumpfile": tmp_path / "dump.rz"}, workdir=tmp_path).output
         line = [l for l in out.splitlines() if l.startswith("TAYLOR")][-1].split()
         results[mu] = dict(zip(line[1::2], map(float, line[2::2])))
     print(results)

@@ -13,7 +13,8 @@ import sys
 
 import pytest
 
-from conftest import REPO, run_lmp
+from conftest import REPO
+from sphexlo.launch import run_lmp
 
 
 def _load():
@@ -132,7 +133,7 @@ def test_smoke_machdyn_steel_input(tmp_path, method):
     """Smoke test (not physics): the MACHDYN steel input at across 2 runs to 80 us and
     prints every key the benchmark reads."""
     out = run_lmp(os.path.join(REPO, "examples", "taylor-steel", "in.taylor-steel-3d.machdyn"),
-                  variables={"method": method, "across": 2}, cwd=tmp_path)
+                  {"method": method, "across": 2}, workdir=tmp_path).output
     line = [l for l in out.splitlines() if l.startswith("TAYLOR ")][-1].split()
     v = dict(zip(line[1::2], map(float, line[2::2])))
     for key in ("length_mm", "diameter_mm", "rmax_mm", "length0_mm", "liftoff_mm", "time_us",
@@ -152,6 +153,6 @@ def test_smoke_tlsph_johnson_cook_has_no_thermal_softening(tmp_path):
     path = os.path.join(REPO, "examples", "taylor-steel", "in.taylor-steel-3d.machdyn")
     lines = []
     for extra in ({}, {"jcTm": 400.0, "jcm": 0.2}):
-        out = run_lmp(path, variables=dict({"method": "tlsph", "across": 2}, **extra), cwd=tmp_path)
+        out = run_lmp(path, dict({"method": "tlsph", "across": 2}, **extra), workdir=tmp_path).output
         lines.append([l for l in out.splitlines() if l.startswith("TAYLOR ")][-1])
     assert lines[0] == lines[1]
