@@ -38,14 +38,15 @@ struct FieldName {
 /* ---------------------------------------------------------------------- */
 
 ComputeSPHExloAtom::ComputeSPHExloAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), fix(nullptr), materials(nullptr)
+    Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), fix(nullptr),
+    materials(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute sph/exlo/atom", error);
 
-  static const FieldName table[] = {
-      {"rho", RHO},   {"p", PRESSURE}, {"e", ENERGY}, {"sxx", SXX},   {"syy", SYY},
-      {"szz", SZZ},   {"sxy", SXY},    {"sxz", SXZ},  {"syz", SYZ},   {"seqv", SEQV},
-      {"epsp", EPSP}, {"cs", CS},      {"cl", CL},   {"damage", DAMAGE}};
+  static const FieldName table[] = {{"rho", RHO}, {"p", PRESSURE},   {"e", ENERGY},  {"sxx", SXX},
+                                    {"syy", SYY}, {"szz", SZZ},      {"sxy", SXY},   {"sxz", SXZ},
+                                    {"syz", SYZ}, {"seqv", SEQV},    {"epsp", EPSP}, {"cs", CS},
+                                    {"cl", CL},   {"damage", DAMAGE}};
 
   for (int iarg = 3; iarg < narg; iarg++) {
     int found = -1;
@@ -79,9 +80,9 @@ void ComputeSPHExloAtom::init()
   if (fixes.size() != 1) error->all(FLERR, "compute sph/exlo/atom requires fix sph/exlo");
   fix = fixes[0];
   int dim = 0;
-  materials = force->pair ? static_cast<const MaterialTable *>(
-                                force->pair->extract("sph/exlo:materials", dim))
-                          : nullptr;
+  materials = force->pair
+      ? static_cast<const MaterialTable *>(force->pair->extract("sph/exlo:materials", dim))
+      : nullptr;
   if (!materials) error->all(FLERR, "compute sph/exlo/atom requires pair_style sph/exlo");
 }
 

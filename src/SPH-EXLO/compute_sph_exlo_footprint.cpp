@@ -32,8 +32,9 @@ ComputeSPHExloFootprint::ComputeSPHExloFootprint(LAMMPS *lmp, int narg, char **a
 {
   if (narg < 6) utils::missing_cmd_args(FLERR, "compute sph/exlo/footprint", error);
   if (domain->dimension != 3)
-    error->all(FLERR, "compute sph/exlo/footprint: needs a 3-D run (dimension {}); in 2-D and "
-                      "rz the face is measured by its outermost particle",
+    error->all(FLERR,
+               "compute sph/exlo/footprint: needs a 3-D run (dimension {}); in 2-D and "
+               "rz the face is measured by its outermost particle",
                domain->dimension);
   if (strcmp(arg[3], "x") == 0)
     axis = 0;
@@ -56,13 +57,11 @@ ComputeSPHExloFootprint::ComputeSPHExloFootprint(LAMMPS *lmp, int narg, char **a
     if (strcmp(arg[iarg], "layer") == 0) {
       layer = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(layer > 0.0))
-        error->all(FLERR, "compute sph/exlo/footprint: layer must be > 0, got {}",
-                   arg[iarg + 1]);
+        error->all(FLERR, "compute sph/exlo/footprint: layer must be > 0, got {}", arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "rays") == 0) {
       nrays = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (nrays < 8)
-        error->all(FLERR, "compute sph/exlo/footprint: rays must be >= 8, got {}",
-                   arg[iarg + 1]);
+        error->all(FLERR, "compute sph/exlo/footprint: rays must be >= 8, got {}", arg[iarg + 1]);
     } else {
       error->all(FLERR, "compute sph/exlo/footprint: unknown keyword {} (known: layer rays)",
                  arg[iarg]);

@@ -23,11 +23,11 @@ class ComputeSPHExloFootprint : public Compute {
   void compute_vector() override;
 
  private:
-  int axis;            // 0, 1, 2: the axis normal to the wall
-  double wall;         // position of the wall plane on that axis
-  double spacing;      // particle spacing dx: the diameter each particle stands for
-  double layer;        // thickness of the layer measured, from the wall
-  int nrays;           // rays of the median
+  int axis;          // 0, 1, 2: the axis normal to the wall
+  double wall;       // position of the wall plane on that axis
+  double spacing;    // particle spacing dx: the diameter each particle stands for
+  double layer;      // thickness of the layer measured, from the wall
+  int nrays;         // rays of the median
   double values[6];
 };
 

@@ -46,13 +46,12 @@ using namespace SPHExlo_NS;
 
 // custom per-atom properties (fix property/atom d_NAME) that set the initial state of
 // new atoms and carry it through write_data / read_data: name and state column
-static const char *const STATE_PROPERTY_NAMES[] = {"sph_rho", "sph_e",   "sph_sxx", "sph_syy",
-                                                   "sph_szz", "sph_sxy", "sph_sxz", "sph_syz",
+static const char *const STATE_PROPERTY_NAMES[] = {"sph_rho",  "sph_e",     "sph_sxx", "sph_syy",
+                                                   "sph_szz",  "sph_sxy",   "sph_sxz", "sph_syz",
                                                    "sph_epsp", "sph_damage"};
-static const int STATE_PROPERTY_COLUMNS[] = {State::RHO,   State::ENERGY,    State::S,
-                                             State::S + 1, State::S + 2,     State::S + 3,
-                                             State::S + 4, State::S + 5,     State::EPSP,
-                                             State::DAMAGE};
+static const int STATE_PROPERTY_COLUMNS[] = {
+    State::RHO,   State::ENERGY, State::S,     State::S + 1, State::S + 2,
+    State::S + 3, State::S + 4,  State::S + 5, State::EPSP,  State::DAMAGE};
 
 // what a ghost atom needs of the state: rho, e, S(6), v(3), damage, pressure, sound speed,
 // for a viscosity that reconstructs the velocity the gradient of the last step (9), and
@@ -64,8 +63,9 @@ static constexpr int FORWARD_ACCELERATION_SIZE = 3;
 /* ---------------------------------------------------------------------- */
 
 FixSPHExlo::FixSPHExlo(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), state(nullptr), materials(nullptr), rates(nullptr), h(0.0), cfl(0.0), dtmin(0.0), dtmax(0.0),
-    dtmin_fraction(1.0e-3), dt_initialized(0), xsph_eps(0.0), energy_on(1), contact_heat(0.0)
+    Fix(lmp, narg, arg), state(nullptr), materials(nullptr), rates(nullptr), h(0.0), cfl(0.0),
+    dtmin(0.0), dtmax(0.0), dtmin_fraction(1.0e-3), dt_initialized(0), xsph_eps(0.0), energy_on(1),
+    contact_heat(0.0)
 {
   time_integrate = 1;
   create_attribute = 1;
@@ -157,8 +157,7 @@ void FixSPHExlo::check_restart_id()
         return ids[i];
     return "";
   };
-  std::string found = other_id(modify->nfix_restart_peratom,
-                               modify->*RestartRecords::peratom_ids(),
+  std::string found = other_id(modify->nfix_restart_peratom, modify->*RestartRecords::peratom_ids(),
                                modify->*RestartRecords::peratom_styles());
   if (found.empty())
     found = other_id(modify->nfix_restart_global, modify->*RestartRecords::global_ids(),
@@ -211,13 +210,15 @@ void FixSPHExlo::init()
   // comm->init(), after this, sizes the buffers from comm_forward
   const auto *wants = static_cast<int *>(force->pair->extract("sph/exlo:ghost_gradient", dim));
   forward_gradient = wants && *wants;
-  const auto *wants_acc = static_cast<int *>(force->pair->extract("sph/exlo:ghost_acceleration", dim));
+  const auto *wants_acc =
+      static_cast<int *>(force->pair->extract("sph/exlo:ghost_acceleration", dim));
   forward_acceleration = wants_acc && *wants_acc;
   comm_forward = FORWARD_SIZE + (forward_gradient ? FORWARD_GRADIENT_SIZE : 0) +
       (forward_acceleration ? FORWARD_ACCELERATION_SIZE : 0);
   // a Courant factor beyond what the viscosity model's signal speed was measured stable at
   const auto *limit = static_cast<double *>(force->pair->extract("sph/exlo:stable_cfl", dim));
-  const auto *viscosity_name = static_cast<const char *>(force->pair->extract("sph/exlo:viscosity", dim));
+  const auto *viscosity_name =
+      static_cast<const char *>(force->pair->extract("sph/exlo:viscosity", dim));
   guards->set_stable_courant(limit ? *limit : 1.0, viscosity_name ? viscosity_name : "model");
   if (limit && cfl > *limit && comm->me == 0 && !cfl_warned) {
     error->warning(FLERR,
@@ -526,7 +527,8 @@ void FixSPHExlo::final_integrate()
       s[State::RHO] = rho_sum[i];
     else
       s[State::RHO] = s[State::RHO_START] + half_dt * (s[State::DRHO] + drho[i]);
-    if (energy_on) s[State::ENERGY] = s[State::ENERGY_START] + half_dt * (s[State::DENERGY] + de[i]);
+    if (energy_on)
+      s[State::ENERGY] = s[State::ENERGY_START] + half_dt * (s[State::DENERGY] + de[i]);
     s[State::DRHO] = drho[i];
     s[State::DENERGY] = de[i];
     for (int k = 0; k < 3; k++) s[State::XSPH + k] = xsph[i][k];
@@ -556,10 +558,11 @@ void FixSPHExlo::check_box(int i)
     if (domain->periodicity[k]) continue;
     const bool lo_fixed = domain->boundary[k][0] == 1, hi_fixed = domain->boundary[k][1] == 1;
     if ((lo_fixed && x[k] < domain->boxlo[k]) || (hi_fixed && x[k] >= domain->boxhi[k]))
-      error->one(FLERR,
-                 "fix sph/exlo: atom {} left the box ({} = {:.6g}, box {:.6g} to {:.6g}) at step {}",
-                 atom->tag[i], "xyz"[k], x[k], domain->boxlo[k], domain->boxhi[k],
-                 update->ntimestep);
+      error->one(
+          FLERR,
+          "fix sph/exlo: atom {} left the box ({} = {:.6g}, box {:.6g} to {:.6g}) at step {}",
+          atom->tag[i], "xyz"[k], x[k], domain -> boxlo[k], domain -> boxhi[k],
+          update -> ntimestep);
   }
 }
 
@@ -583,13 +586,13 @@ void FixSPHExlo::check_state(int i, const char *where)
                s[State::ENERGY], step, where);
   for (int k = 0; k < 6; k++)
     if (!std::isfinite(s[State::S + k]))
-      error->one(FLERR, "fix sph/exlo: atom {} has deviatoric stress component {} = {} at step {} ({})",
+      error->one(FLERR,
+                 "fix sph/exlo: atom {} has deviatoric stress component {} = {} at step {} ({})",
                  tag, k + 1, s[State::S + k], step, where);
   for (int k = 0; k < 3; k++)
     if (!std::isfinite(v[k]) || !std::isfinite(x[k]))
       error->one(FLERR, "fix sph/exlo: atom {} has non-finite position or velocity at step {} ({})",
                  tag, step, where);
-
 }
 
 /* ---------------------------------------------------------------------- */
@@ -715,9 +718,9 @@ double FixSPHExlo::energy_floor()
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    const double c = longitudinal_speed(state[i][State::SOUND_SPEED],
-                                        material(atom->type[i]).strength->shear_modulus(),
-                                        state[i][State::RHO]);
+    const double c =
+        longitudinal_speed(state[i][State::SOUND_SPEED],
+                           material(atom->type[i]).strength->shear_modulus(), state[i][State::RHO]);
     if (std::isfinite(c)) local += 0.5 * m * c * c;
   }
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, world);
@@ -806,7 +809,8 @@ void FixSPHExlo::unpack_restart(int nlocal, int nth)
   // speed are recomputed at setup
   const int stored = static_cast<int>(extra[nlocal][m]) - 1;
   m++;
-  for (int k = 0; k < State::NCOLUMNS; k++) state[nlocal][k] = k < stored ? extra[nlocal][m++] : 0.0;
+  for (int k = 0; k < State::NCOLUMNS; k++)
+    state[nlocal][k] = k < stored ? extra[nlocal][m++] : 0.0;
   // no end position in the file: nothing to compare with at setup
   if (stored < State::NCOLUMNS)
     for (int k = 0; k < 3; k++) state[nlocal][State::X_END + k] = std::nan("");

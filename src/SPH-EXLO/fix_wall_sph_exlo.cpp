@@ -88,8 +88,10 @@ FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
   // reverses it in the mirrors, the sticking limit of its own (friction 0 adds nothing,
   // so that an input with a variable mu also runs with slip no)
   if (friction > 0.0 && noslip)
-    error->all(FLERR, "{}: friction {} and slip no exclude each other (slip no is the sticking "
-               "limit; friction needs the free-slip mirrors)", cmd, friction);
+    error->all(FLERR,
+               "{}: friction {} and slip no exclude each other (slip no is the sticking "
+               "limit; friction needs the free-slip mirrors)",
+               cmd, friction);
 
   for (const auto &w : walls)
     if (domain->periodicity[w.axis])
@@ -129,7 +131,8 @@ void FixWallSPHExlo::init()
     const auto owners = modify->get_fix_by_style("^sph/exlo$");
     fix_state = owners.empty() ? nullptr : owners.front();
     if (!fix_state)
-      error->all(FLERR, "fix wall/sph/exlo: friction needs fix sph/exlo (the integrator whose "
+      error->all(FLERR,
+                 "fix wall/sph/exlo: friction needs fix sph/exlo (the integrator whose "
                  "stored accelerations give the tangential motion of a step)");
     int dim = 0;
     rates = static_cast<const ParticleRates *>(force->pair->extract("sph/exlo:rates", dim));
@@ -203,7 +206,8 @@ void FixWallSPHExlo::check_placement()
                    "(m / rho0)^(1/d) of the mass {:.6g} of atom type {}: if the mass is not rho0 "
                    "times the volume per particle, the mass is the error)",
                    atom->tag[i], d, FACES[2 * w.axis + (w.side > 0 ? 0 : 1)], "xyz"[w.axis], plane,
-                   dp, atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]], atom->type[i]);
+                   dp, atom -> rmass ? atom -> rmass[i] : atom -> mass[atom->type[i]],
+                   atom -> type[i]);
     }
   }
 }
@@ -348,7 +352,7 @@ void FixWallSPHExlo::check_crossing(bool reflect)
                    "fix wall/sph/exlo: atom {} is behind wall {} ({} = {:.6g}, plane at {:.6g}) at "
                    "step {}",
                    atom->tag[i], FACES[2 * w.axis + (w.side > 0 ? 0 : 1)], "xyz"[w.axis],
-                   x[i][w.axis], plane, update->ntimestep);
+                   x[i][w.axis], plane, update -> ntimestep);
       // a contact wall is impenetrable: a particle that slipped through within one
       // step (its mirror was dropped while it was in tension and moving away) is put
       // back as by a hard reflection, and counted

@@ -78,13 +78,13 @@ static constexpr int COMM_REVERSE_BASE = 16;
 PairSPHExlo::PairSPHExlo(LAMMPS *lmp) :
     Pair(lmp), h_input(0.0), kernel_type(KernelType::CUBIC_SPLINE),
     viscosity_type(ViscosityType::MONAGHAN), alpha(1.0), beta(1.0), eta2(0.01),
-    momentum_form(SYMMETRIC), art_epsilon(0.0), art_power(4), fix_state(nullptr),
-    state(nullptr), nmax(0), density(nullptr), pressure(nullptr), csound(nullptr),
-    drho(nullptr), denergy(nullptr), mu_max(nullptr), viscous_signal(nullptr), vgrad(nullptr),
-    art_stress(nullptr), p_rho2(nullptr), sigma_rho2(nullptr), xsph(nullptr),
-    any_strength(true), xsph_on(false), density_summation(false), rho_sum(nullptr),
-    comm_stage(STAGE_RATES), correction(0), kmat(nullptr), isolated_policy(ISOLATED_ERROR),
-    support_count(nullptr), vector_loop(1), same_body(nullptr)
+    momentum_form(SYMMETRIC), art_epsilon(0.0), art_power(4), fix_state(nullptr), state(nullptr),
+    nmax(0), density(nullptr), pressure(nullptr), csound(nullptr), drho(nullptr), denergy(nullptr),
+    mu_max(nullptr), viscous_signal(nullptr), vgrad(nullptr), art_stress(nullptr), p_rho2(nullptr),
+    sigma_rho2(nullptr), xsph(nullptr), any_strength(true), xsph_on(false),
+    density_summation(false), rho_sum(nullptr), comm_stage(STAGE_RATES), correction(0),
+    kmat(nullptr), isolated_policy(ISOLATED_ERROR), support_count(nullptr), vector_loop(1),
+    same_body(nullptr)
 {
   single_enable = 0;
   restartinfo = 0;    // like other file-based styles: re-issue pair_style/pair_coeff
@@ -155,8 +155,8 @@ void PairSPHExlo::require_coherent_units() const
              "units are not coherent (ftm2v {:.6g}, mvv2e {:.6g}, nktv2p {:.6g}), and the SPH "
              "equations carry no conversion factors; use units si, cgs, micro or nano (with a "
              "material file written in those units)",
-             force->pair_style ? force->pair_style : "sph/exlo", update->unit_style,
-             force->ftm2v, force->mvv2e, force->nktv2p);
+             force->pair_style ? force->pair_style : "sph/exlo", update->unit_style, force->ftm2v,
+             force->mvv2e, force->nktv2p);
 }
 
 /* ----------------------------------------------------------------------
@@ -203,9 +203,11 @@ void PairSPHExlo::settings(int narg, char **arg)
       if (!(art_epsilon >= 0.0 && art_epsilon < 1.0))
         error->all(FLERR, "pair_style sph/exlo: artificial_stress epsilon must be in [0,1), got {}",
                    arg[iarg + 1]);
-      const double n = numeric_arg(error, "pair_style sph/exlo", "artificial_stress n", arg[iarg + 2]);
+      const double n =
+          numeric_arg(error, "pair_style sph/exlo", "artificial_stress n", arg[iarg + 2]);
       if (!(n >= 1.0 && n == static_cast<int>(n)))
-        error->all(FLERR, "pair_style sph/exlo: artificial_stress n must be an integer >= 1, got {}",
+        error->all(FLERR,
+                   "pair_style sph/exlo: artificial_stress n must be an integer >= 1, got {}",
                    arg[iarg + 2]);
       art_power = static_cast<int>(n);
       iarg += 3;
@@ -220,11 +222,13 @@ void PairSPHExlo::settings(int narg, char **arg)
     const std::string value = arg[iarg + 1];
     if (key == "kernel") {
       if (!kernel_from_name(value, kernel_type))
-        error->all(FLERR, "pair_style sph/exlo: unknown kernel {} (use cubic, wendland2 or wendland4)",
+        error->all(FLERR,
+                   "pair_style sph/exlo: unknown kernel {} (use cubic, wendland2 or wendland4)",
                    value);
     } else if (key == "viscosity") {
       if (!viscosity_from_name(value, viscosity_type))
-        error->all(FLERR, "pair_style sph/exlo: unknown viscosity {} (use monaghan, limited or balsara)",
+        error->all(FLERR,
+                   "pair_style sph/exlo: unknown viscosity {} (use monaghan, limited or balsara)",
                    value);
     } else if (key == "tension") {
       viscous_tension = utils::logical(FLERR, value, false, lmp) != 0;
@@ -238,7 +242,8 @@ void PairSPHExlo::settings(int narg, char **arg)
     } else if (key == "density") {
       density_summation = choice_arg(error, cmd, key, value, {"continuity", "summation"}) == 1;
     } else if (key == "isolated") {
-      isolated_policy = choice_arg(error, cmd, key, value, {"error", "free"}) == 0 ? ISOLATED_ERROR : ISOLATED_FREE;
+      isolated_policy = choice_arg(error, cmd, key, value, {"error", "free"}) == 0 ? ISOLATED_ERROR
+                                                                                   : ISOLATED_FREE;
     } else if (key == "correction") {
       // yes is the earlier name of full
       if (value == "yes")
@@ -248,7 +253,8 @@ void PairSPHExlo::settings(int narg, char **arg)
     } else if (key == "loop") {
       vector_loop = choice_arg(error, cmd, key, value, {"scalar", "vector"});
     } else if (key == "momentum") {
-      momentum_form = choice_arg(error, cmd, key, value, {"symmetric", "average"}) == 0 ? SYMMETRIC : AVERAGE;
+      momentum_form = choice_arg(error, cmd, key, value, {"symmetric", "average"}) == 0 ? SYMMETRIC
+                                                                                        : AVERAGE;
     } else {
       error->all(FLERR, "pair_style sph/exlo: unknown keyword {}", key);
     }
@@ -258,7 +264,9 @@ void PairSPHExlo::settings(int narg, char **arg)
     error->all(FLERR, "pair_style sph/exlo: correction conservative needs density continuity");
   if (correction && momentum_form == AVERAGE)
     error->all(FLERR, "pair_style sph/exlo: correction {} needs momentum symmetric",
-               correction == CORRECT_FULL ? "full" : (correction == CORRECT_STRESS ? "stress" : "conservative"));
+               correction == CORRECT_FULL
+                   ? "full"
+                   : (correction == CORRECT_STRESS ? "stress" : "conservative"));
 }
 
 /* ----------------------------------------------------------------------
@@ -321,8 +329,8 @@ void PairSPHExlo::read_materials(const std::string &file, const std::vector<std:
     for (std::size_t m = 0; m < all.size(); m++)
       if (all[m].name == names[t]) found = m;
     if (found < 0)
-      error->all(FLERR, "pair_coeff sph/exlo: material {} (atom type {}) not found in {}",
-                 names[t], t + 1, file);
+      error->all(FLERR, "pair_coeff sph/exlo: material {} (atom type {}) not found in {}", names[t],
+                 t + 1, file);
     if (all[found].units != update->unit_style)
       error->all(FLERR,
                  "pair_coeff sph/exlo: material {} in {} is written in units {}, but the "
@@ -598,7 +606,8 @@ void PairSPHExlo::sum_density()
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     for (const auto &wall : walls)
-      if (wall.distance(x[i]) < support) rho_sum[i] += mass_of(i) * kern.w(mirror_distance(wall, x[i], x[i]));
+      if (wall.distance(x[i]) < support)
+        rho_sum[i] += mass_of(i) * kern.w(mirror_distance(wall, x[i], x[i]));
     const int *jlist = firstneigh[i];
     const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
     for (int jj = 0; jj < jnum; jj++) {
@@ -612,7 +621,7 @@ void PairSPHExlo::sum_density()
       for (const auto &wall : walls) {
         if (wall.distance(x[i]) >= support || wall.distance(x[j]) >= support) continue;
         const double wm = kern.w(mirror_distance(wall, x[i], x[j]));
-        rho_sum[i] += mass_of(j) * wm;    // image of j seen by i
+        rho_sum[i] += mass_of(j) * wm;                                   // image of j seen by i
         if (newton_pair || j < nlocal) rho_sum[j] += mass_of(i) * wm;    // image of i seen by j
       }
     }
@@ -816,7 +825,11 @@ void PairSPHExlo::finish_corrected(int i, const Material &mat, const double L[3]
 // the signal speed the viscosity model adds to the time step of a compressed particle
 double PairSPHExlo::viscous_signal_of(double c, double mu) const
 {
-  return std::visit([&](const auto &visc) { return visc.signal(c, mu); }, viscosity);
+  return std::visit(
+      [&](const auto &visc) {
+        return visc.signal(c, mu);
+      },
+      viscosity);
 }
 
 /* ----------------------------------------------------------------------
@@ -928,7 +941,8 @@ void PairSPHExlo::correct_gradient(const double *moment, double scale, double L[
   if (!moment_inverse(moment, scale, inv)) return;
   double C[3][3];
   for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++) C[a][b] = L[a][0] * inv[0][b] + L[a][1] * inv[1][b] + L[a][2] * inv[2][b];
+    for (int b = 0; b < 3; b++)
+      C[a][b] = L[a][0] * inv[0][b] + L[a][1] * inv[1][b] + L[a][2] * inv[2][b];
   for (int a = 0; a < 3; a++)
     for (int b = 0; b < 3; b++) L[a][b] = C[a][b];
   drho_i = -rho_i * (L[0][0] + L[1][1] + L[2][2]);
@@ -939,8 +953,7 @@ void PairSPHExlo::correct_gradient(const double *moment, double scale, double L[
    communicated by its owner, fix sph/exlo)
 ------------------------------------------------------------------------- */
 
-int PairSPHExlo::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
-                                   int * /*pbc*/)
+int PairSPHExlo::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   if (comm_stage == STAGE_MOMENT) {
     int m = 0;
@@ -1047,7 +1060,8 @@ void *PairSPHExlo::extract(const char *name, int &dim)
   if (strcmp(name, "sph/exlo:materials") == 0) return (void *) &materials;
   if (strcmp(name, "sph/exlo:rates") == 0) return (void *) &rates;
   if (strcmp(name, "sph/exlo:stable_cfl") == 0) {
-    stable_courant = stable_cfl(make_viscosity(viscosity_type, alpha, beta, eta2, h_input, viscous_tension));
+    stable_courant =
+        stable_cfl(make_viscosity(viscosity_type, alpha, beta, eta2, h_input, viscous_tension));
     return (void *) &stable_courant;
   }
   // the keyword of the viscosity model, for messages about its stable step
@@ -1057,7 +1071,8 @@ void *PairSPHExlo::extract(const char *name, int &dim)
     return nullptr;
   }
   if (strcmp(name, "sph/exlo:ghost_gradient") == 0) {
-    ghost_gradient = needs_gradient(make_viscosity(viscosity_type, alpha, beta, eta2, h_input, viscous_tension));
+    ghost_gradient =
+        needs_gradient(make_viscosity(viscosity_type, alpha, beta, eta2, h_input, viscous_tension));
     return (void *) &ghost_gradient;
   }
   // which loop evaluated the real pairs (counts since the pair style was defined) and

@@ -55,14 +55,14 @@ class PairSPHExlo : public Pair {
   enum MomentumForm { SYMMETRIC, AVERAGE };
 
   SPHExlo_NS::Kernel kern;
-  double h_input;            // smoothing length as given, the kernel is set up in init_style
+  double h_input;    // smoothing length as given, the kernel is set up in init_style
   SPHExlo_NS::KernelType kernel_type;
   SPHExlo_NS::ViscosityType viscosity_type;
-  double alpha, beta, eta2;  // viscosity coefficients, eta2 = (eta h)^2 / h^2
+  double alpha, beta, eta2;        // viscosity coefficients, eta2 = (eta h)^2 / h^2
   bool viscous_tension = false;    // the limited viscosity also on separating pairs
   SPHExlo_NS::ViscosityModel viscosity;
-  int ghost_gradient = 0;    // 1: the viscosity reads the velocity gradient of ghost atoms
-  int ghost_acceleration = 0;    // 1: contact friction reads the acceleration of ghost atoms
+  int ghost_gradient = 0;         // 1: the viscosity reads the velocity gradient of ghost atoms
+  int ghost_acceleration = 0;     // 1: contact friction reads the acceleration of ghost atoms
   double stable_courant = 1.0;    // largest stable cfl of the viscosity model
   // which pair loop ran, for the tests (extract sph/exlo:vector_loops, :scalar_loops,
   // :loop_threads): evaluations of the real pairs by each loop (the scalar one runs on one
@@ -70,8 +70,8 @@ class PairSPHExlo : public Pair {
   double loops_run[2] = {0.0, 0.0};
   double last_loop_threads = 0.0;
   int momentum_form;
-  double art_epsilon;          // Monaghan artificial stress factor, 0 = off
-  int art_power;               // exponent n of W(r)/W(dp)
+  double art_epsilon;                   // Monaghan artificial stress factor, 0 = off
+  int art_power;                        // exponent n of W(r)/W(dp)
   std::vector<double> inv_w_spacing;    // 1/W(dp) per type pair, flattened
 
   std::string material_file;
@@ -79,14 +79,14 @@ class PairSPHExlo : public Pair {
   SPHExlo_NS::ParticleRates rates;
   const SPHExlo_NS::Material &material(int itype) const { return materials.of_type(itype); }
 
-  class Fix *fix_state;      // fix sph/exlo: the owner of the per-atom state
-  double **state;            // its per-atom array, refreshed before every evaluation
+  class Fix *fix_state;    // fix sph/exlo: the owner of the per-atom state
+  double **state;          // its per-atom array, refreshed before every evaluation
 
   // transient per-atom work arrays, recomputed by every compute()
   int nmax;
   double *density, *pressure, *csound;    // as seen by this evaluation
   double *drho, *denergy, *mu_max, *viscous_signal;
-  double **vgrad;    // 9 components of sum m_j (v_j - v_i) x grad W, then L = dv/dx
+  double **vgrad;         // 9 components of sum m_j (v_j - v_i) x grad W, then L = dv/dx
   double **art_stress;    // Monaghan artificial stress R per atom (if enabled)
   double *p_rho2;         // p / rho^2 per atom (symmetric form)
   double **sigma_rho2;    // sigma / rho^2 per atom, Voigt order (symmetric form)
@@ -96,16 +96,16 @@ class PairSPHExlo : public Pair {
   bool density_summation;    // density from sum_j m_j W_ij instead of continuity
   double *rho_sum;
   enum { STAGE_RATES, STAGE_DENSITY, STAGE_MOMENT };
-  int comm_stage;            // what the reverse communication carries
+  int comm_stage;    // what the reverse communication carries
   // Randles-Libersky correction of the velocity gradient: none, of every use of it
   // (stress, density and energy rates), of the stress update alone, or the corrected
   // kernel gradient in every equation, the momentum equation included (conservative)
   enum { CORRECT_NONE = 0, CORRECT_FULL = 1, CORRECT_STRESS = 2, CORRECT_CONSERVATIVE = 3 };
   int correction;
-  double **kmat;             // moment matrix sum_j m_j (x_j - x_i) x grad W per atom
+  double **kmat;    // moment matrix sum_j m_j (x_j - x_i) x grad W per atom
   enum { ISOLATED_ERROR, ISOLATED_FREE };
-  int isolated_policy;       // what a particle without any neighbour in its support does
-  double *support_count;     // interactions within the kernel support per atom
+  int isolated_policy;            // what a particle without any neighbour in its support does
+  double *support_count;          // interactions within the kernel support per atom
   double *style_sum = nullptr;    // a per-atom sum of a derived style, summed over ranks
 
   // the pair loop: vector (packed records and blocks of neighbours, on the threads of the
@@ -119,7 +119,7 @@ class PairSPHExlo : public Pair {
   bool per_pair_tally() const;
 
   std::unique_ptr<SPHExloContact> contact;    // nullptr without the contact keyword
-  const int *same_body;      // with contact: per local atom, neighbours of its own body
+  const int *same_body;    // with contact: per local atom, neighbours of its own body
 
   std::vector<SPHExlo_NS::MirrorSource *> mirror_sources;
   std::vector<SPHExlo_NS::MirrorPlane> walls;    // refreshed before every evaluation
@@ -137,18 +137,22 @@ class PairSPHExlo : public Pair {
   template <bool SPLIT> SPHExlo_NS::PairSide side(int i) const;
   void evaluate_pairs(int flags);    // the loops, in pair_sph_exlo_loops.cpp
   template <SPHExlo_NS::KernelType K> void dispatch_pairs(int flags);
-  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void real_pairs(const Viscosity &);
-  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void scalar_pairs(const Viscosity &);
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>
+  void real_pairs(const Viscosity &);
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>
+  void scalar_pairs(const Viscosity &);
   template <int TERMS, bool GRADIENT> void pack_atoms(int first, int last);
   template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>
   void vector_pairs(const Viscosity &, int first, int last, SPHExlo_NS::RecordArray &sums,
                     SPHExlo_NS::NeighbourBlock &block);
   template <int TERMS, class Record>
   void gather_neighbours(int i, const int *jlist, int first, int last, double cutoff_sq,
-                         SPHExlo_NS::NeighbourBlock &block, const SPHExlo_NS::RecordArray &sums) const;
+                         SPHExlo_NS::NeighbourBlock &block,
+                         const SPHExlo_NS::RecordArray &sums) const;
   void reduce_sums(int nthreads, int first, int last);
   SPHExlo_NS::AtomSums own_sums(int i) const;
-  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void mirror_pairs(const Viscosity &);
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>
+  void mirror_pairs(const Viscosity &);
   double viscous_signal_of(double c, double mu) const;
   void sum_density();
   void correction_matrices();

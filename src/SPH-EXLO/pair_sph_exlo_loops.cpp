@@ -40,7 +40,9 @@ using namespace SPHExlo_NS;
 
 void PairSPHExlo::evaluate_pairs(int flags)
 {
-  with_kernel_type(kern.type, [&](auto k) { dispatch_pairs<decltype(k)::value>(flags); });
+  with_kernel_type(kern.type, [&](auto k) {
+    dispatch_pairs<decltype(k)::value>(flags);
+  });
 }
 
 // every combination of terms a run can ask for: correction needs the velocity gradient
@@ -82,11 +84,25 @@ template <bool SPLIT> PairSide PairSPHExlo::side(int i) const
   // per-atom sigma/rho^2 of the symmetric form
   const double *K = (correction == CORRECT_CONSERVATIVE) ? kmat[i] : nullptr;
   if constexpr (SPLIT)
-    return {atom->x[i], atom->v[i], density[i], csound[i], &state[i][State::S], pressure[i],
-            art_stress ? art_stress[i] : nullptr, &state[i][State::VGRAD], K};
+    return {atom->x[i],
+            atom->v[i],
+            density[i],
+            csound[i],
+            &state[i][State::S],
+            pressure[i],
+            art_stress ? art_stress[i] : nullptr,
+            &state[i][State::VGRAD],
+            K};
   else
-    return {atom->x[i], atom->v[i], density[i], csound[i], sigma_rho2[i], p_rho2[i],
-            art_stress ? art_stress[i] : nullptr, &state[i][State::VGRAD], K};
+    return {atom->x[i],
+            atom->v[i],
+            density[i],
+            csound[i],
+            sigma_rho2[i],
+            p_rho2[i],
+            art_stress ? art_stress[i] : nullptr,
+            &state[i][State::VGRAD],
+            K};
 }
 
 /* ----------------------------------------------------------------------
@@ -126,49 +142,49 @@ void PairSPHExlo::real_pairs(const Viscosity &visc)
     loops_run[0] += 1.0;
     scalar_pairs<K, TERMS>(visc);
   } else {
-  if (!vector_loop || per_pair_tally()) {
-    loops_run[0] += 1.0;
-    scalar_pairs<K, TERMS>(visc);
-    return;
-  }
-  const int inum = list->inum;
-  const int nall = atom->nlocal + atom->nghost;
-  const int nthreads = loop_threads();
-  loops_run[1] += 1.0;
-  last_loop_threads = nthreads;
-  using P = PackedRecord<Viscosity::NEEDS_GRADIENT, T::ART>;
-  sum_layout = PairSumLayout(T::STRENGTH, T::XSPH, T::CORRECTION);
-  pair_pack.reserve(atom->nmax, P::WIDTH);
-  accumulators.reserve(nthreads, atom->nmax, sum_layout.width);
-  if (static_cast<int>(blocks.size()) < nthreads) blocks.resize(nthreads);
+    if (!vector_loop || per_pair_tally()) {
+      loops_run[0] += 1.0;
+      scalar_pairs<K, TERMS>(visc);
+      return;
+    }
+    const int inum = list->inum;
+    const int nall = atom->nlocal + atom->nghost;
+    const int nthreads = loop_threads();
+    loops_run[1] += 1.0;
+    last_loop_threads = nthreads;
+    using P = PackedRecord<Viscosity::NEEDS_GRADIENT, T::ART>;
+    sum_layout = PairSumLayout(T::STRENGTH, T::XSPH, T::CORRECTION);
+    pair_pack.reserve(atom->nmax, P::WIDTH);
+    accumulators.reserve(nthreads, atom->nmax, sum_layout.width);
+    if (static_cast<int>(blocks.size()) < nthreads) blocks.resize(nthreads);
 
-  // thread t of n takes the part [t/n, (t+1)/n) of a range
-  auto part = [nthreads](int count, int t) {
-    return static_cast<int>(static_cast<long>(count) * t / nthreads);
-  };
-  auto run = [&](int t) {
-    pack_atoms<TERMS, Viscosity::NEEDS_GRADIENT>(part(nall, t), part(nall, t + 1));
-    accumulators.of(t).zero(nall);
-  };
-  auto sum = [&](int t) {
-    vector_pairs<K, TERMS>(visc, part(inum, t), part(inum, t + 1), accumulators.of(t), blocks[t]);
-  };
-  if (nthreads == 1) {
-    run(0);
-    sum(0);
-    reduce_sums(1, 0, nall);
-    return;
-  }
+    // thread t of n takes the part [t/n, (t+1)/n) of a range
+    auto part = [nthreads](int count, int t) {
+      return static_cast<int>(static_cast<long>(count) * t / nthreads);
+    };
+    auto run = [&](int t) {
+      pack_atoms<TERMS, Viscosity::NEEDS_GRADIENT>(part(nall, t), part(nall, t + 1));
+      accumulators.of(t).zero(nall);
+    };
+    auto sum = [&](int t) {
+      vector_pairs<K, TERMS>(visc, part(inum, t), part(inum, t + 1), accumulators.of(t), blocks[t]);
+    };
+    if (nthreads == 1) {
+      run(0);
+      sum(0);
+      reduce_sums(1, 0, nall);
+      return;
+    }
 #if defined(_OPENMP)
 #pragma omp parallel num_threads(nthreads)
-  {
-    const int t = omp_get_thread_num();
-    run(t);
+    {
+      const int t = omp_get_thread_num();
+      run(t);
 #pragma omp barrier
-    sum(t);
+      sum(t);
 #pragma omp barrier
-    reduce_sums(nthreads, part(nall, t), part(nall, t + 1));
-  }
+      reduce_sums(nthreads, part(nall, t), part(nall, t + 1));
+    }
 #endif
   }
 }
@@ -270,16 +286,21 @@ void PairSPHExlo::vector_pairs(const Viscosity &visc, int first, int last, Recor
   // the sums of atom j in the records of this thread
   auto record_sums = [this](double *row) {
     const PairSumLayout &l = sum_layout;
-    return AtomSums{row + S::F,    row + S::DRHO, row + S::DE,
-                    row + S::COUNT, row + S::MU,  l.L >= 0 ? row + l.L : nullptr,
-                    l.XSPH >= 0 ? row + l.XSPH : nullptr, l.KMAT >= 0 ? row + l.KMAT : nullptr};
+    return AtomSums{row + S::F,
+                    row + S::DRHO,
+                    row + S::DE,
+                    row + S::COUNT,
+                    row + S::MU,
+                    l.L >= 0 ? row + l.L : nullptr,
+                    l.XSPH >= 0 ? row + l.XSPH : nullptr,
+                    l.KMAT >= 0 ? row + l.KMAT : nullptr};
   };
 
   for (int ii = first; ii < last; ii++) {
     const int i = ilist[ii];
     const double *rec = pair_pack.row(i);
-    const PairSide a{atom->x[i], rec + P::V, rec[P::D], rec[P::C], rec + P::A, rec[P::PR],
-                     rec + P::R, rec + P::L};
+    const PairSide a{atom->x[i], rec + P::V, rec[P::D],  rec[P::C],
+                     rec + P::A, rec[P::PR], rec + P::R, rec + P::L};
     const double mi = rec[P::MASS];
     double *si = sums.row(i);
     PairAccumulator<TERMS> acc(mi, T::AVERAGE ? mi / rec[P::D] : mi, si[S::MU]);
@@ -386,9 +407,11 @@ void PairSPHExlo::scalar_pairs(const Viscosity &visc)
                                                        1.0, art, art_power, r);
       const double mj = rmass ? rmass[j] : mass[type[j]];
       double fi[3];
-      acc.add(own_sums(j), newton_pair || j < nlocal, mj, T::AVERAGE ? mj / density[j] : mj, del,
-              r, fi);
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fi[0], fi[1], fi[2], del[0], del[1], del[2]);
+      acc.add(own_sums(j), newton_pair || j < nlocal, mj, T::AVERAGE ? mj / density[j] : mj, del, r,
+              fi);
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fi[0], fi[1], fi[2], del[0], del[1],
+                     del[2]);
     }
     acc.finish(own_sums(i));
   }
@@ -397,8 +420,8 @@ void PairSPHExlo::scalar_pairs(const Viscosity &visc)
 // the sums of atom i in the arrays of the pair style
 AtomSums PairSPHExlo::own_sums(int i) const
 {
-  return {atom->f[i], &drho[i], &denergy[i], &support_count[i], &mu_max[i], vgrad[i], xsph[i],
-          correction ? kmat[i] : nullptr};
+  return {atom->f[i], &drho[i], &denergy[i], &support_count[i],
+          &mu_max[i], vgrad[i], xsph[i],     correction ? kmat[i] : nullptr};
 }
 
 /* ----------------------------------------------------------------------
@@ -489,4 +512,3 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
     }
   }
 }
-

@@ -121,10 +121,11 @@ void PairSPHExloRZ::settings(int narg, char **arg)
       axis_dt = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (key == "density" || key == "momentum" || key == "correction" ||
                key == "artificial_stress" || key == "contact") {
-      error->all(FLERR,
-                 "{}: keyword {} of pair_style sph/exlo is not available in axisymmetry "
-                 "(supported: kernel, viscosity, alpha, beta, eta, tension, isolated, hoop, axis_dt)",
-                 cmd, key);
+      error->all(
+          FLERR,
+          "{}: keyword {} of pair_style sph/exlo is not available in axisymmetry "
+          "(supported: kernel, viscosity, alpha, beta, eta, tension, isolated, hoop, axis_dt)",
+          cmd, key);
     } else {
       error->all(FLERR, "{}: unknown keyword {}", cmd, key);
     }
@@ -256,8 +257,8 @@ void PairSPHExloRZ::prepare_atoms()
 
 PairSide PairSPHExloRZ::side_rz(int j) const
 {
-  return {atom->x[j], atom->v[j], eta[j], csound[j], sigma_rho2[j], 0.0, nullptr,
-          &state[j][State::VGRAD]};
+  return {atom->x[j],    atom->v[j], eta[j],  csound[j],
+          sigma_rho2[j], 0.0,        nullptr, &state[j][State::VGRAD]};
 }
 
 /* ----------------------------------------------------------------------
@@ -318,7 +319,8 @@ void PairSPHExloRZ::real_pairs_rz(const Viscosity &visc)
         if (XSPH)
           for (int k = 0; k < 2; k++) xsph[j][k] += mi * r.wx * r.dv[k];
       }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, del[0], del[1], 0.0);
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, del[0], del[1], 0.0);
     }
   }
 }

@@ -47,8 +47,10 @@ class PairSPHExloRZ : public PairSPHExlo {
   };
 
   void prepare_atoms();
-  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void real_pairs_rz(const Viscosity &);
-  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity> void image_pairs(const Viscosity &);
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>
+  void real_pairs_rz(const Viscosity &);
+  template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>
+  void image_pairs(const Viscosity &);
   SPHExlo_NS::PairSide side_rz(int j) const;
   template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>
   void one_sided(int a, int j, const Image &img, const Viscosity &, double buffer[3][6]);

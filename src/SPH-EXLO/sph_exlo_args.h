@@ -25,8 +25,9 @@ inline double numeric_arg(LAMMPS_NS::Error *error, const std::string &command,
 
 // a keyword value that must be one of a few words: returns the index of the word; the
 // error lists the choices
-inline int choice_arg(LAMMPS_NS::Error *error, const std::string &command, const std::string &keyword,
-                      const std::string &text, std::initializer_list<const char *> choices)
+inline int choice_arg(LAMMPS_NS::Error *error, const std::string &command,
+                      const std::string &keyword, const std::string &text,
+                      std::initializer_list<const char *> choices)
 {
   int index = 0;
   std::string known;

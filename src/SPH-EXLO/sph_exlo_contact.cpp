@@ -150,8 +150,10 @@ void SPHExloContact::init(const MaterialTable &materials, double h)
     error->all(FLERR, "{}: molecule needs an atom style with molecule IDs, but atom_style is {}",
                cmd, atom->atom_style);
   if (atom->rmass_flag)
-    error->all(FLERR, "{} needs per-type masses (the contact radius is half the spacing "
-               "(m/rho0)^(1/d) of each type)", cmd);
+    error->all(FLERR,
+               "{} needs per-type masses (the contact radius is half the spacing "
+               "(m/rho0)^(1/d) of each type)",
+               cmd);
 
   const int n = atom->ntypes;
   const int dim = domain->dimension;
@@ -161,20 +163,25 @@ void SPHExloContact::init(const MaterialTable &materials, double h)
     const Material &mat = materials.of_type(t);
     bulk[t] = mat.rho0 * mat.eos->sound_speed_sq(mat.rho0, 0.0);
     if (!(bulk[t] > 0.0))
-      error->all(FLERR, "{}: material {} (atom type {}) has no bulk modulus at its reference "
-                 "state", cmd, mat.name, t);
+      error->all(FLERR,
+                 "{}: material {} (atom type {}) has no bulk modulus at its reference "
+                 "state",
+                 cmd, mat.name, t);
     contact_radius[t] = 0.5 * std::pow(atom->mass[t] / mat.rho0, 1.0 / dim);
     // the contact must be found in the neighbour list of the SPH sums (cutoff 2h)
     if (2.0 * contact_radius[t] > 2.0 * h)
-      error->all(FLERR, "{}: the particle spacing {} of atom type {} is larger than the kernel "
-                 "support 2h = {}", cmd, 2.0 * contact_radius[t], t, 2.0 * h);
+      error->all(FLERR,
+                 "{}: the particle spacing {} of atom type {} is larger than the kernel "
+                 "support 2h = {}",
+                 cmd, 2.0 * contact_radius[t], t, 2.0 * h);
   }
   contact_k.assign((n + 1) * (n + 1), 0.0);
   contact_wmax.assign((n + 1) * (n + 1), 0.0);
   for (int i = 1; i <= n; i++)
     for (int j = 1; j <= n; j++) {
       const int ij = i * (n + 1) + j;
-      contact_k[ij] = contact_stiffness * 16.0 / 15.0 * 2.0 * bulk[i] * bulk[j] / (bulk[i] + bulk[j]);
+      contact_k[ij] =
+          contact_stiffness * 16.0 / 15.0 * 2.0 * bulk[i] * bulk[j] / (bulk[i] + bulk[j]);
       // tangent stiffness 3/2 F/delta at full overlap delta = rc, on the reduced mass
       const double rc = contact_radius[i] + contact_radius[j];
       const double rstar = contact_radius[i] * contact_radius[j] / rc;

@@ -45,17 +45,17 @@ class SPHExloContact : protected Pointers {
   class Pair *pair;    // for the energy and virial tallies
   enum ContactBody { CONTACT_TYPE, CONTACT_MOLECULE };
   int contact_body = CONTACT_TYPE;
-  double contact_stiffness = 1.0;       // factor on the stiffness taken from the materials
-  double contact_friction = 0.0;        // Coulomb coefficient mu
-  double support_sq = 0.0;              // (2h)^2
-  std::vector<tagint> body_ids;         // body id of each local and ghost atom
+  double contact_stiffness = 1.0;    // factor on the stiffness taken from the materials
+  double contact_friction = 0.0;     // Coulomb coefficient mu
+  double support_sq = 0.0;           // (2h)^2
+  std::vector<tagint> body_ids;      // body id of each local and ghost atom
   std::vector<int> same_body_count;
-  bigint partition_build = -1;          // neighbor->ncalls of the reordered list
+  bigint partition_build = -1;    // neighbor->ncalls of the reordered list
   class NeighList *partition_list = nullptr;
-  std::vector<double> contact_omega;    // per local atom, for the time step
-  std::vector<double> contact_radius;   // per type: half the particle spacing
-  std::vector<double> contact_k;        // per type pair: stiffness prefactor, flattened
-  std::vector<double> contact_wmax;     // per type pair: contact frequency at full overlap
+  std::vector<double> contact_omega;     // per local atom, for the time step
+  std::vector<double> contact_radius;    // per type: half the particle spacing
+  std::vector<double> contact_k;         // per type pair: stiffness prefactor, flattened
+  std::vector<double> contact_wmax;      // per type pair: contact frequency at full overlap
   double contact_energy_local = 0.0;
   double friction_heat_local = 0.0;
 

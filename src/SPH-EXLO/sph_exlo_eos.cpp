@@ -302,8 +302,7 @@ namespace {
   };
 }    // namespace
 
-std::unique_ptr<EquationOfState> make_eos(const std::string &style, double rho0,
-                                          ParamList &params)
+std::unique_ptr<EquationOfState> make_eos(const std::string &style, double rho0, ParamList &params)
 {
   return make_model(eos_table, "eos", style, rho0, params);
 }

@@ -170,8 +170,7 @@ class TillotsonEOS : public EquationOfState {
 };
 
 // factory over the table of EOS styles; throws MaterialError for an unknown style
-std::unique_ptr<EquationOfState> make_eos(const std::string &style, double rho0,
-                                          ParamList &params);
+std::unique_ptr<EquationOfState> make_eos(const std::string &style, double rho0, ParamList &params);
 std::vector<std::string> eos_styles();
 
 }    // namespace SPHExlo_NS

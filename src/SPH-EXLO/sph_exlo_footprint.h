@@ -23,8 +23,8 @@ struct FaceOutline {
   double median_radius = 0.0;    // median over rays of the exit radius
   double min_radius = 0.0;       // smallest and largest exit radius over the rays
   double max_radius = 0.0;
-  double max_centre = 0.0;       // largest distance of a particle centre from the axis
-  int count = 0;                 // particles of the layer
+  double max_centre = 0.0;    // largest distance of a particle centre from the axis
+  int count = 0;              // particles of the layer
 };
 
 // u, v: in-plane coordinates of the particles relative to the axis; diameter: the

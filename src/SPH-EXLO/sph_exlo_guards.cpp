@@ -27,7 +27,6 @@
 using namespace LAMMPS_NS;
 using namespace SPHExlo_NS;
 
-
 /* ---------------------------------------------------------------------- */
 
 SPHExloGuards::SPHExloGuards(LAMMPS *lmp, const std::string &command) : Pointers(lmp), cmd(command)
@@ -215,8 +214,8 @@ void SPHExloGuards::check_masses(const MaterialTable &materials, const double *n
   reference_checked = true;
 }
 
-void SPHExloGuards::report_mass(const Material &mat, int t, double ratio,
-                                const MassReference &ref, bool rings) const
+void SPHExloGuards::report_mass(const Material &mat, int t, double ratio, const MassReference &ref,
+                                bool rings) const
 {
   const bool lattice = ref.on_lattice != 0.0;
   const double warn_lo = lattice ? 0.98 : 0.64, warn_hi = lattice ? 1.02 : 1.1;
@@ -238,9 +237,8 @@ void SPHExloGuards::report_mass(const Material &mat, int t, double ratio,
       ? fmt::format("ring masses 2 pi r rho0 A")
       : fmt::format("about {:.6g} (rho0 times the volume per particle{})", mat.rho0 * volume,
                     dim == 2 ? ", per unit thickness in 2d" : "");
-  const std::string bounds = fmt::format(
-      "{} {} to {}", stop ? "accepted are" : "expected are", stop ? stop_lo : warn_lo,
-      stop ? stop_hi : warn_hi);
+  const std::string bounds = fmt::format("{} {} to {}", stop ? "accepted are" : "expected are",
+                                         stop ? stop_lo : warn_lo, stop ? stop_hi : warn_hi);
   const std::string text = atom->rmass
       ? fmt::format("{}: the masses of atom type {} are {:.4g} times what material {} (density "
                     "{:.6g}) {} needs {} ({})",
@@ -261,7 +259,8 @@ std::vector<double> SPHExloGuards::pack_mass_reference() const
 {
   std::vector<double> list{reference_checked ? 1.0 : 0.0, static_cast<double>(atom->ntypes)};
   for (int t = 1; t <= atom->ntypes; t++) {
-    const MassReference ref = t < static_cast<int>(reference.size()) ? reference[t] : MassReference();
+    const MassReference ref = t < static_cast<int>(reference.size()) ? reference[t]
+                                                                     : MassReference();
     list.insert(list.end(), {ref.log_volume, ref.log_dx, ref.count, ref.on_lattice});
   }
   return list;
@@ -304,8 +303,8 @@ std::string SPHExloGuards::unaccounted_work(int groupbit, bool energy_integrated
   // styles known to balance (enforce2d zeroes the z forces, which the 2-D integration
   // does not read), and styles that change velocities at the end of a step
   static const char *const KNOWN[] = {"sph/exlo", "wall/sph/exlo", "enforce2d"};
-  static const char *const RESCALING[] = {"momentum", "heat", "ehex", "temp/", "press/",
-                                          "recenter"};
+  static const char *const RESCALING[] = {"momentum", "heat",   "ehex",
+                                          "temp/",    "press/", "recenter"};
   for (auto *ifix : modify->get_fix_list()) {
     const std::string style = utils::strip_style_suffix(ifix->style, lmp);
     int dim = 0;
@@ -314,7 +313,8 @@ std::string SPHExloGuards::unaccounted_work(int groupbit, bool energy_integrated
       return fmt::format("fix {} ({}) is not energy consistent (slip no)", ifix->id, style);
     if (std::find(std::begin(KNOWN), std::end(KNOWN), style) != std::end(KNOWN)) continue;
     bool rescales = false;
-    for (const char *prefix : RESCALING) rescales = rescales || utils::strmatch(style, std::string("^") + prefix);
+    for (const char *prefix : RESCALING)
+      rescales = rescales || utils::strmatch(style, std::string("^") + prefix);
     if (rescales || (modify->get_fix_mask(ifix) & WORKING))
       return fmt::format("fix {} ({}) does work it cannot account for", ifix->id, style);
   }
@@ -362,8 +362,8 @@ void SPHExloGuards::check_energy(const EnergyTerms &terms, bigint step)
 {
   if (!energy_active || step <= update->firststep) return;
   const double start = energy_start.balance();
-  const double scale = std::max({std::fabs(start), std::fabs(terms.wall_work - energy_start.wall_work),
-                                 energy_floor});
+  const double scale = std::max(
+      {std::fabs(start), std::fabs(terms.wall_work - energy_start.wall_work), energy_floor});
   if (!(scale > 0.0)) return;
   const double drift = (terms.balance() - start) / scale;
   energy_checks++;
@@ -389,9 +389,8 @@ void SPHExloGuards::check_energy(const EnergyTerms &terms, bigint step)
       "of the run kinetic {:.6g}, internal {:.6g}, contact {:.6g}, work on the walls {:.6g}. "
       "Energy appearing or vanishing without a cause is a sign of an unstable step (cfl, "
       "timestep), a viscosity too weak for the impact, or particles passing each other",
-      cmd, drift, scale, step, bound, terms.kinetic, terms.internal, terms.contact,
-      terms.wall_work, energy_start.kinetic, energy_start.internal, energy_start.contact,
-      energy_start.wall_work);
+      cmd, drift, scale, step, bound, terms.kinetic, terms.internal, terms.contact, terms.wall_work,
+      energy_start.kinetic, energy_start.internal, energy_start.contact, energy_start.wall_work);
   if (stop) error->all(FLERR, text);
   if (!energy_warned && comm->me == 0) error->warning(FLERR, text + " (warned once per run)");
   energy_warned = true;

@@ -76,7 +76,7 @@ class SPHExloGuards : protected Pointers {
   enum { ENERGY_DEFAULT, ENERGY_ERROR, ENERGY_WARN, ENERGY_OFF };
   int energy_mode = ENERGY_DEFAULT;
   double energy_tol = 0.0;
-  int energy_every = 10;    // an O(N) sum: 0.1 % of the steps' cost
+  int energy_every = 10;        // an O(N) sum: 0.1 % of the steps' cost
   bool energy_active = true;    // off by default when a style does unaccounted work
   bool energy_warned = false;
   EnergyTerms energy_start;

@@ -26,18 +26,18 @@ struct MaterialTable {
 
 // rates of the last force evaluation, per local atom (arrays owned by the pair style)
 struct ParticleRates {
-  double *drho = nullptr;            // density rate
-  double *denergy = nullptr;         // specific internal energy rate
-  double **vgrad = nullptr;          // velocity gradient L_ab = dv_a/dx_b, row-major
-  double **xsph = nullptr;           // XSPH sum_j m_j/rhobar (v_j - v_i) W_ij
-  double *rho_sum = nullptr;         // density by summation; nullptr with continuity
+  double *drho = nullptr;       // density rate
+  double *denergy = nullptr;    // specific internal energy rate
+  double **vgrad = nullptr;     // velocity gradient L_ab = dv_a/dx_b, row-major
+  double **xsph = nullptr;      // XSPH sum_j m_j/rhobar (v_j - v_i) W_ij
+  double *rho_sum = nullptr;    // density by summation; nullptr with continuity
   // what the time step must resolve (see sph_exlo_timestep.h)
-  double *sound_speed = nullptr;     // bulk sound speed
-  double *viscous_signal = nullptr;  // signal speed of the artificial viscosity
+  double *sound_speed = nullptr;          // bulk sound speed
+  double *viscous_signal = nullptr;       // signal speed of the artificial viscosity
   double *contact_frequency = nullptr;    // bound on contact frequencies; nullptr without contact
-  double contact_energy = 0.0;       // this rank's share of the contact potential energy
-  double contact_heat = 0.0;         // this rank's share of the heat rate of contact friction
-  double *nearest = nullptr;         // distance to the nearest neighbour, from set-up evaluations
+  double contact_energy = 0.0;            // this rank's share of the contact potential energy
+  double contact_heat = 0.0;              // this rank's share of the heat rate of contact friction
+  double *nearest = nullptr;    // distance to the nearest neighbour, from set-up evaluations
 };
 
 }    // namespace SPHExlo_NS

@@ -19,8 +19,10 @@ namespace {
   };
   const KernelEntry kernel_table[] = {
       {"cubic", "cubic-spline", KernelType::CUBIC_SPLINE, 10.0 / (7.0 * M_PI), 1.0 / M_PI},
-      {"wendland2", "wendland-c2", KernelType::WENDLAND_C2, 7.0 / (4.0 * M_PI), 21.0 / (16.0 * M_PI)},
-      {"wendland4", "wendland-c4", KernelType::WENDLAND_C4, 9.0 / (4.0 * M_PI), 495.0 / (256.0 * M_PI)}};
+      {"wendland2", "wendland-c2", KernelType::WENDLAND_C2, 7.0 / (4.0 * M_PI),
+       21.0 / (16.0 * M_PI)},
+      {"wendland4", "wendland-c4", KernelType::WENDLAND_C4, 9.0 / (4.0 * M_PI),
+       495.0 / (256.0 * M_PI)}};
 
   const KernelEntry &entry_of(KernelType type)
   {

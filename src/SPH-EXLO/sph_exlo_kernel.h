@@ -38,9 +38,9 @@ template <class F> inline decltype(auto) with_kernel_type(KernelType type, F &&f
 
 struct Kernel {
   KernelType type = KernelType::CUBIC_SPLINE;
-  int dim = 3;         // 2 (plane strain) or 3
-  double h = 0.0;      // smoothing length, support radius is 2h
-  double norm = 0.0;   // dimension-dependent normalisation sigma_d / h^d
+  int dim = 3;          // 2 (plane strain) or 3
+  double h = 0.0;       // smoothing length, support radius is 2h
+  double norm = 0.0;    // dimension-dependent normalisation sigma_d / h^d
   double inv_h = 0.0;
 
   Kernel() = default;
@@ -51,7 +51,9 @@ struct Kernel {
   // kernel value W(r)
   inline double w(double r) const
   {
-    return with_kernel_type(type, [&](auto k) { return w_as<decltype(k)::value>(r); });
+    return with_kernel_type(type, [&](auto k) {
+      return w_as<decltype(k)::value>(r);
+    });
   }
 
   // (1/r) dW/dr, the factor that multiplies the separation vector x_i - x_j to give
@@ -59,7 +61,9 @@ struct Kernel {
   // r = 0 and the gradient itself vanishes there: no division by r is needed.
   inline double dw_over_r(double r) const
   {
-    return with_kernel_type(type, [&](auto k) { return dw_over_r_as<decltype(k)::value>(r); });
+    return with_kernel_type(type, [&](auto k) {
+      return dw_over_r_as<decltype(k)::value>(r);
+    });
   }
 
   // dW/dr

@@ -93,7 +93,9 @@ namespace {
   void check_reference_state(const Material &m, Prefix eos_prefix, Prefix strength_prefix)
   {
     const EquationOfState &eos = *m.eos;
-    const auto me = [&]() { return eos_prefix() + "eos " + eos.style() + ": "; };
+    const auto me = [&]() {
+      return eos_prefix() + "eos " + eos.style() + ": ";
+    };
     const double c0 = eos.reference_sound_speed();
     if (!(c0 > 0.0 && std::isfinite(c0 * c0)))
       throw MaterialError(me() + "reference sound speed " + format_number(c0) +
@@ -113,7 +115,9 @@ namespace {
                               " and the squared sound speed " + format_number(c2));
       }
     const StrengthModel &strength = *m.strength;
-    const auto sme = [&]() { return strength_prefix() + "strength " + strength.style() + ": "; };
+    const auto sme = [&]() {
+      return strength_prefix() + "strength " + strength.style() + ": ";
+    };
     const double cl = m.reference_longitudinal_speed();
     if (!std::isfinite(cl))
       throw MaterialError(sme() + "shear modulus " + format_number(strength.shear_modulus()) +
@@ -155,12 +159,13 @@ namespace {
       if (!std::isfinite(lo) || !std::isfinite(hi) || hi > p_max) break;
       if (hi >= lo) continue;    // (flat: an ideal gas at zero energy)
       const std::string text = "eos " + std::string(eos.style()) + ": the pressure does not " +
-          "increase with density at " + format_number(eta) + " rho0 (dp/drho = " +
-          format_number((hi - lo) / (2.0 * d)) + " at specific energy 0)";
+          "increase with density at " + format_number(eta) +
+          " rho0 (dp/drho = " + format_number((hi - lo) / (2.0 * d)) + " at specific energy 0)";
       // a bulk modulus <= 0 under compression is mechanically unstable: no material has it;
       // in tension it is the spinodal, which a material may reach before it fails
       if (eta > 1.0)
-        throw MaterialError(eos_prefix() + text + ", within the compression a run can reach "
+        throw MaterialError(eos_prefix() + text +
+                            ", within the compression a run can reach "
                             "(to 3 rho0 or 100 rho0 c0^2); no material softens under "
                             "compression: check the parameters");
       warnings.push_back(eos_prefix() + text + ", in the tension a run can reach (0.8 rho0)");
@@ -177,14 +182,17 @@ namespace {
     const double G = strength.shear_modulus();
     const double c0 = m.eos->reference_sound_speed();
     const double K = m.rho0 * c0 * c0;
-    const auto sme = [&]() { return strength_prefix() + "strength " + strength.style() + ": "; };
+    const auto sme = [&]() {
+      return strength_prefix() + "strength " + strength.style() + ": ";
+    };
     if (strength.has_deviator() && G > 0.0) {
       // K and G > 0 give -1 < nu < 1/2; negative values belong to auxetic foams only
       const double nu = (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G));
       if (nu < 0.0)
-        warnings.push_back(sme() + "the Poisson ratio (3K - 2G) / (2 (3K + G)) = " +
-                           format_number(nu) + " of the bulk modulus K = rho0 c0^2 = " +
-                           format_number(K) + " and the shear modulus " + format_number(G) +
+        warnings.push_back(sme() +
+                           "the Poisson ratio (3K - 2G) / (2 (3K + G)) = " + format_number(nu) +
+                           " of the bulk modulus K = rho0 c0^2 = " + format_number(K) +
+                           " and the shear modulus " + format_number(G) +
                            " is negative; isotropic solids have 0 to 0.5 (metals 0.26 to "
                            "0.35; negative only in auxetic foams and lattices: Greaves et al., "
                            "Nature Materials 10, 823, 2011): check the units of the density, "
@@ -194,8 +202,8 @@ namespace {
       const double yield = strength.flow_stress(PlasticState());
       if (std::isfinite(yield) && yield < 1.0e-5 * G)
         warnings.push_back(sme() + "the yield stress " + format_number(yield) + " is " +
-                           format_number(yield / G) + " of the shear modulus " +
-                           format_number(G) + "; real solids have 1e-4 (annealed pure metals) "
+                           format_number(yield / G) + " of the shear modulus " + format_number(G) +
+                           "; real solids have 1e-4 (annealed pure metals) "
                            "to 1e-1 (the theoretical shear strength) (Frost and Ashby, "
                            "Deformation-Mechanism Maps, 1982, ch. 2): check its units");
     }
@@ -204,14 +212,16 @@ namespace {
       const double rho = m.rho0 * scale.density;
       if (rho > 23000.0 || rho < 1.0)
         warnings.push_back(eos_prefix() + "density " + format_number(m.rho0) + " (" +
-                           format_number(rho) + " kg/m^3) is outside 1 kg/m^3 (gases at "
+                           format_number(rho) +
+                           " kg/m^3) is outside 1 kg/m^3 (gases at "
                            "ambient conditions) to 22 590 kg/m^3 (osmium, the densest element; "
                            "CRC Handbook of Chemistry and Physics): check its units");
       if (strength.has_deviator() && G > 0.0) {
         const double cl = m.reference_longitudinal_speed() * scale.speed;
         if (cl > 18500.0 || cl < 900.0)
           warnings.push_back(sme() + "the longitudinal sound speed sqrt((K + 4G/3) / rho0) = " +
-                             format_number(cl) + " m/s is outside the 0.9 to 18.5 km/s of "
+                             format_number(cl) +
+                             " m/s is outside the 0.9 to 18.5 km/s of "
                              "solids (soft polymers to diamond; Kaye and Laby, Tables of "
                              "Physical and Chemical Constants, 2.4.1): check the units of the "
                              "density, c0 and the shear modulus");
@@ -220,8 +230,7 @@ namespace {
   }
 
   void finish_material(PendingMaterial &p, const std::string &source, int end_line,
-                       std::unordered_map<std::string, int> &defined,
-                       std::vector<Material> &out)
+                       std::unordered_map<std::string, int> &defined, std::vector<Material> &out)
   {
     // "FILE:LINE: material NAME: ", built only for a message
     const auto at = [&](int line) {
@@ -250,11 +259,10 @@ namespace {
     const StrengthModel &strength = *p.mat.strength;
     const double yield = strength.flow_stress(PlasticState());
     if (strength.has_deviator() && std::isfinite(yield) && yield > strength.shear_modulus())
-      p.mat.warnings.push_back(at(p.strength.line)() + "strength " + strength.style() +
-                               ": yield stress " + format_number(yield) +
-                               " is above the shear modulus " +
-                               format_number(strength.shear_modulus()) +
-                               " (check the exponents and the units)");
+      p.mat.warnings.push_back(
+          at(p.strength.line)() + "strength " + strength.style() + ": yield stress " +
+          format_number(yield) + " is above the shear modulus " +
+          format_number(strength.shear_modulus()) + " (check the exponents and the units)");
 
     const auto first = defined.emplace(p.mat.name, end_line);
     if (!first.second)
@@ -322,7 +330,9 @@ std::vector<Material> parse_material_text(const std::string &text, const std::st
     } else if (key == "eos" || key == "strength" || key == "failure") {
       if (words.size() < 2)
         throw MaterialError(inmat() + "expected '" + key + " STYLE key value ...'");
-      auto &model = key == "eos" ? pending.eos : key == "strength" ? pending.strength : pending.failure;
+      auto &model = key == "eos" ? pending.eos
+          : key == "strength"    ? pending.strength
+                                 : pending.failure;
       model.words.assign(words.begin() + 1, words.end());
       model.line = lineno;
     } else if (key == "material") {

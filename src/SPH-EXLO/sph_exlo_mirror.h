@@ -32,13 +32,13 @@
 namespace SPHExlo_NS {
 
 struct MirrorPlane {
-  int axis = 2;            // 0, 1, 2 for a plane normal to x, y, z
-  int side = 1;            // +1: material above the plane (lo wall), -1: below (hi wall)
-  double position = 0.0;   // current coordinate of the plane
-  double velocity = 0.0;   // normal velocity of the plane
+  int axis = 2;             // 0, 1, 2 for a plane normal to x, y, z
+  int side = 1;             // +1: material above the plane (lo wall), -1: below (hi wall)
+  double position = 0.0;    // current coordinate of the plane
+  double velocity = 0.0;    // normal velocity of the plane
   bool noslip = false;
-  bool bonded = false;     // false: a contact wall, no mirror for material in normal tension
-  double *force = nullptr; // where the force on the wall is accumulated (3 values)
+  bool bonded = false;        // false: a contact wall, no mirror for material in normal tension
+  double *force = nullptr;    // where the force on the wall is accumulated (3 values)
   // with wall friction: per local and ghost atom, the normal force of this wall's mirrors
   // on it (positive when pushed away from the wall), which bounds its friction force;
   // nullptr for a frictionless wall

@@ -26,12 +26,15 @@ namespace SPHExlo_NS {
 
 // the columns of a block: inputs, then outputs
 enum BlockColumn {
-  IN_DX, IN_DY, IN_DZ,    // x_i - x_j
+  IN_DX,
+  IN_DY,
+  IN_DZ,    // x_i - x_j
   IN_RSQ,
-  IN_ART,                 // 1/W(dp) of the type pair, with the artificial stress
-  OUT_ACC,                // 3 components of the acceleration per unit mass of j
+  IN_ART,     // 1/W(dp) of the type pair, with the artificial stress
+  OUT_ACC,    // 3 components of the acceleration per unit mass of j
   OUT_VDOTG = OUT_ACC + 3,
-  OUT_EWORK, OUT_COMPRESSION,
+  OUT_EWORK,
+  OUT_COMPRESSION,
   OUT_G,                  // 3 components of grad_i W_ij
   OUT_DV = OUT_G + 3,     // 3 components of v_i - v_j
   OUT_WX = OUT_DV + 3,    // XSPH weight
@@ -45,8 +48,8 @@ enum BlockColumn {
 class NeighbourBlock {
  public:
   static constexpr int SIZE = 64;
-  int n = 0;             // neighbours in the block
-  int atom[SIZE];        // their atom indices, in neighbour-list order
+  int n = 0;         // neighbours in the block
+  int atom[SIZE];    // their atom indices, in neighbour-list order
 
   double *column(int c) { return data + c * SIZE; }
   const double *column(int c) const { return data + c * SIZE; }
@@ -62,7 +65,6 @@ struct ColumnView {
   const double *p;
   inline double operator[](int m) const { return p[m * NeighbourBlock::SIZE]; }
 };
-
 
 // fields of a packed record: view[m] is field m of the group; written as an index into
 // the records (not a pointer to the record) so that the compiler sees a gather
@@ -97,7 +99,7 @@ inline void lane_interaction(const Kernel &kern, const Viscosity &visc, const Pa
   double *lane = in + k;    // column c of this neighbour is lane[c * N]
   const int rec = atoms[k] * P::WIDTH;
   const ColumnView del{lane + IN_DX * N};
-  const RecordSide b{{records, rec + P::V}, records[rec + P::D], records[rec + P::C],
+  const RecordSide b{{records, rec + P::V}, records[rec + P::D],  records[rec + P::C],
                      {records, rec + P::A}, records[rec + P::PR], {records, rec + P::R},
                      {records, rec + P::L}};
   PairRates r;

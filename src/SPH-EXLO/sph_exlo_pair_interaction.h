@@ -32,17 +32,17 @@ namespace SPHExlo_NS {
 
 // terms of the pair equations, switched at compile time
 enum PairTerm {
-  TERM_ART_STRESS = 1,     // Monaghan/Gray artificial stress
-  TERM_STRENGTH = 2,       // velocity gradient sums (deviatoric strength or correction)
-  TERM_XSPH = 4,           // XSPH velocity smoothing
-  TERM_CORRECTION = 8,     // moment matrix of the Randles-Libersky correction
-  TERM_AVERAGE = 16,       // momentum form (sigma_a + sigma_b)/(rho_a rho_b)
-  TERM_PAIRWISE = 32,      // symmetric form with sigma/rho^2 formed per pair, from the
-                           // deviator and pressure of each side (wall mirrors, whose
-                           // reflected deviator is itself formed per pair)
-  TERM_KGRAD = 64          // corrected kernel gradient K_a grad W in the momentum equation
-                           // (correction conservative); the pressure work then comes from
-                           // the corrected velocity gradient, as in rz
+  TERM_ART_STRESS = 1,    // Monaghan/Gray artificial stress
+  TERM_STRENGTH = 2,      // velocity gradient sums (deviatoric strength or correction)
+  TERM_XSPH = 4,          // XSPH velocity smoothing
+  TERM_CORRECTION = 8,    // moment matrix of the Randles-Libersky correction
+  TERM_AVERAGE = 16,      // momentum form (sigma_a + sigma_b)/(rho_a rho_b)
+  TERM_PAIRWISE = 32,     // symmetric form with sigma/rho^2 formed per pair, from the
+                          // deviator and pressure of each side (wall mirrors, whose
+                          // reflected deviator is itself formed per pair)
+  TERM_KGRAD = 64         // corrected kernel gradient K_a grad W in the momentum equation
+                          // (correction conservative); the pressure work then comes from
+                          // the corrected velocity gradient, as in rz
 };
 
 // the switches of a term set, for the loops specialised on it
@@ -67,28 +67,28 @@ struct Axisymmetric {
 
 // one side of an interaction, as plain values
 struct PairSide {
-  const double *x, *v;    // position and velocity
-  double d;               // density of the mean in the viscosity and XSPH: rho (eta in rz)
-  double c;               // sound speed
-  const double *A;        // bracket, Voigt: sigma/rho^2, S (average and pairwise forms),
-                          // sigma/(rho eta) (rz)
-  double pr;              // p/rho^2, p (average and pairwise forms), unused in rz
-  const double *R;        // artificial stress, with TERM_ART_STRESS only
-  const double *L;        // velocity gradient of the last step, row-major 3x3, for the
-                          // viscosity models that reconstruct the velocity (else unused)
+  const double *x, *v;          // position and velocity
+  double d;                     // density of the mean in the viscosity and XSPH: rho (eta in rz)
+  double c;                     // sound speed
+  const double *A;              // bracket, Voigt: sigma/rho^2, S (average and pairwise forms),
+                                // sigma/(rho eta) (rz)
+  double pr;                    // p/rho^2, p (average and pairwise forms), unused in rz
+  const double *R;              // artificial stress, with TERM_ART_STRESS only
+  const double *L;              // velocity gradient of the last step, row-major 3x3, for the
+                                // viscosity models that reconstruct the velocity (else unused)
   const double *K = nullptr;    // gradient correction K = M^-T, row-major 3x3 (TERM_KGRAD)
 };
 
 // what b induces in a, per unit mass of b
 struct PairRates {
-  double g[3];            // grad_a W_ab
-  double dv[3];           // v_a - v_b
-  double vdotg;           // continuity term (v_a - v_b) . grad_a W_ab
-  double acc[3];          // acceleration per unit mass of b
-  double ework;           // energy rate per unit mass of b
-  double pi;              // viscous term Pi_ab of the bracket
-  double compression;     // -mu of the viscosity for approaching pairs, else 0
-  double wx;              // XSPH weight 2 W_ab / (d_a + d_b), with TERM_XSPH only
+  double g[3];           // grad_a W_ab
+  double dv[3];          // v_a - v_b
+  double vdotg;          // continuity term (v_a - v_b) . grad_a W_ab
+  double acc[3];         // acceleration per unit mass of b
+  double ework;          // energy rate per unit mass of b
+  double pi;             // viscous term Pi_ab of the bracket
+  double compression;    // -mu of the viscosity for approaching pairs, else 0
+  double wx;             // XSPH weight 2 W_ab / (d_a + d_b), with TERM_XSPH only
 };
 
 // the arrays of a (LAMMPS) neighbour list that the pair loops read
@@ -177,16 +177,18 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
         }
       }
       const double *Ka = a.K, *Kb = b.K;
-      const double ga[3] = {Ka[0] * gx + Ka[1] * gy + Ka[2] * gz, Ka[3] * gx + Ka[4] * gy + Ka[5] * gz,
+      const double ga[3] = {Ka[0] * gx + Ka[1] * gy + Ka[2] * gz,
+                            Ka[3] * gx + Ka[4] * gy + Ka[5] * gz,
                             Ka[6] * gx + Ka[7] * gy + Ka[8] * gz};
-      const double gb[3] = {Kb[0] * gx + Kb[1] * gy + Kb[2] * gz, Kb[3] * gx + Kb[4] * gy + Kb[5] * gz,
+      const double gb[3] = {Kb[0] * gx + Kb[1] * gy + Kb[2] * gz,
+                            Kb[3] * gx + Kb[4] * gy + Kb[5] * gz,
                             Kb[6] * gx + Kb[7] * gy + Kb[8] * gz};
-      r.acc[0] = Aa[XX] * ga[0] + Aa[XY] * ga[1] + Aa[XZ] * ga[2] + Ab[XX] * gb[0] + Ab[XY] * gb[1] +
-          Ab[XZ] * gb[2] - pi * gx;
-      r.acc[1] = Aa[XY] * ga[0] + Aa[YY] * ga[1] + Aa[YZ] * ga[2] + Ab[XY] * gb[0] + Ab[YY] * gb[1] +
-          Ab[YZ] * gb[2] - pi * gy;
-      r.acc[2] = Aa[XZ] * ga[0] + Aa[YZ] * ga[1] + Aa[ZZ] * ga[2] + Ab[XZ] * gb[0] + Ab[YZ] * gb[1] +
-          Ab[ZZ] * gb[2] - pi * gz;
+      r.acc[0] = Aa[XX] * ga[0] + Aa[XY] * ga[1] + Aa[XZ] * ga[2] + Ab[XX] * gb[0] +
+          Ab[XY] * gb[1] + Ab[XZ] * gb[2] - pi * gx;
+      r.acc[1] = Aa[XY] * ga[0] + Aa[YY] * ga[1] + Aa[YZ] * ga[2] + Ab[XY] * gb[0] +
+          Ab[YY] * gb[1] + Ab[YZ] * gb[2] - pi * gy;
+      r.acc[2] = Aa[XZ] * ga[0] + Aa[YZ] * ga[1] + Aa[ZZ] * ga[2] + Ab[XZ] * gb[0] +
+          Ab[YZ] * gb[1] + Ab[ZZ] * gb[2] - pi * gz;
       r.ework = 0.5 * pi * r.vdotg;
     } else if constexpr (T::PAIRWISE) {
       const double inva = 1.0 / (a.d * a.d), invb = 1.0 / (b.d * b.d);
@@ -237,7 +239,6 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
   if constexpr (T::XSPH) r.wx = kern.w_as<K>(dist) * 2.0 / (a.d + b.d);
 }
 
-
 // where a pair loop adds the sums of one atom: force, continuity and energy rates, number
 // of interactions, largest compression, and the velocity-gradient, XSPH and
 // moment-matrix sums (nullptr where the term is off)
@@ -257,7 +258,9 @@ template <int TERMS> struct PairAccumulator {
   double xs[3] = {0.0, 0.0, 0.0};
   double M[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
-  PairAccumulator(double mass_i, double weight_i, double mu_i) : mi(mass_i), lwi(weight_i), mu(mu_i) {}
+  PairAccumulator(double mass_i, double weight_i, double mu_i) : mi(mass_i), lwi(weight_i), mu(mu_i)
+  {
+  }
 
   // the pair with j (mass mj, weight lwj in L_i); j gets its share only with to_j. The
   // force on i is returned in fi (for a per-pair tally).

@@ -38,7 +38,10 @@ class RecordArray {
   }
   double *row(int i) { return base + static_cast<size_t>(i) * width; }
   const double *row(int i) const { return base + static_cast<size_t>(i) * width; }
-  void zero(int count) { std::memset(base, 0, static_cast<size_t>(count) * width * sizeof(double)); }
+  void zero(int count)
+  {
+    std::memset(base, 0, static_cast<size_t>(count) * width * sizeof(double));
+  }
   int stride() const { return width; }
   // a hint to load the cache lines of record i (for writing: write = true)
   void prefetch(int i, bool write) const
@@ -56,7 +59,10 @@ class RecordArray {
     (void) write;
 #endif
   }
-  double bytes() const { return storage.capacity() * sizeof(double); }
+  double bytes() const
+  {
+    return storage.capacity() * sizeof(double);
+  }
 
  private:
   int capacity = 0;
@@ -74,7 +80,7 @@ template <bool GRADIENT, bool ART> struct PackedRecord {
   static constexpr int L = 13;                    // with GRADIENT
   static constexpr int R = GRADIENT ? 22 : 13;    // with ART
   static constexpr int USED = R + (ART ? 6 : 0);
-  static constexpr int WIDTH = (USED + 7) & ~7;   // whole cache lines
+  static constexpr int WIDTH = (USED + 7) & ~7;    // whole cache lines
 };
 
 // what the loop adds to an atom: force, continuity and energy rates, number of

@@ -70,8 +70,7 @@ std::string printable(const std::string &word)
       out += word[i];
     }
   }
-  if (word.size() > MAX_SHOWN)
-    out += "... (" + std::to_string(word.size()) + " characters)";
+  if (word.size() > MAX_SHOWN) out += "... (" + std::to_string(word.size()) + " characters)";
   return out;
 }
 
@@ -126,8 +125,7 @@ void ParamList::finish() const
 
 void require_positive(double value, const std::string &what)
 {
-  if (!(value > 0.0))
-    throw MaterialError(what + " must be positive, got " + format_number(value));
+  if (!(value > 0.0)) throw MaterialError(what + " must be positive, got " + format_number(value));
 }
 
 void require_nonnegative(double value, const std::string &what)

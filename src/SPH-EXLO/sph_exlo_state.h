@@ -13,34 +13,34 @@
 namespace SPHExlo_NS {
 namespace State {
   enum Column {
-    RHO = 0,         // mass density
-    ENERGY = 1,      // specific internal energy
-    S = 2,           // deviatoric stress xx yy zz xy xz yz: columns 2..7
-    EPSP = 8,        // equivalent plastic strain
-    INITIALIZED = 9, // 0 until density/energy/stress are set from the material
-    HAS_RATES = 10,  // 1 once the rates below belong to the current state
-    ACC = 11,        // acceleration of the last force evaluation: 11..13
-    DRHO = 14,       // density rate
-    DENERGY = 15,    // energy rate
-    DS = 16,         // deviatoric stress rate: 16..21
-    V_START = 22,    // velocity at the start of the step: 22..24
+    RHO = 0,            // mass density
+    ENERGY = 1,         // specific internal energy
+    S = 2,              // deviatoric stress xx yy zz xy xz yz: columns 2..7
+    EPSP = 8,           // equivalent plastic strain
+    INITIALIZED = 9,    // 0 until density/energy/stress are set from the material
+    HAS_RATES = 10,     // 1 once the rates below belong to the current state
+    ACC = 11,           // acceleration of the last force evaluation: 11..13
+    DRHO = 14,          // density rate
+    DENERGY = 15,       // energy rate
+    DS = 16,            // deviatoric stress rate: 16..21
+    V_START = 22,       // velocity at the start of the step: 22..24
     RHO_START = 25,
     ENERGY_START = 26,
-    S_START = 27,    // 27..32
-    V_END = 33,      // velocity at the end of the last step: 33..35; a change between
-                     // runs (velocity command, Python) invalidates the stored rates
-    STRAIN_RATE = 36,  // equivalent strain rate of the last step (rate-dependent strength)
-    XSPH = 37,       // XSPH velocity correction of the last evaluation: 37..39
-    RHO_END = 40,    // density and energy at the end of the last step: a change between
-    ENERGY_END = 41, // runs (from Python) invalidates the stored rates like V_END
-    DAMAGE = 42,     // 0 intact, 1 failed (no tension, no deviatoric stress)
-    PRESSURE = 43,   // pressure of the EOS at the current density and energy, zero in
-                     // tension once failed: what the pair style and the output use
-    SOUND_SPEED = 44,  // bulk sound speed of the EOS at the same state
-    X_END = 45,      // unwrapped position at the end of the last step: 45..47; a change
-                     // between runs (change_box remap, displace_atoms) leaves the state stale
-    VGRAD = 48,      // velocity gradient L of the last force evaluation, row-major: 48..56;
-                     // the limited viscosity reconstructs the velocities of a pair from it
+    S_START = 27,        // 27..32
+    V_END = 33,          // velocity at the end of the last step: 33..35; a change between
+                         // runs (velocity command, Python) invalidates the stored rates
+    STRAIN_RATE = 36,    // equivalent strain rate of the last step (rate-dependent strength)
+    XSPH = 37,           // XSPH velocity correction of the last evaluation: 37..39
+    RHO_END = 40,        // density and energy at the end of the last step: a change between
+    ENERGY_END = 41,     // runs (from Python) invalidates the stored rates like V_END
+    DAMAGE = 42,         // 0 intact, 1 failed (no tension, no deviatoric stress)
+    PRESSURE = 43,       // pressure of the EOS at the current density and energy, zero in
+                         // tension once failed: what the pair style and the output use
+    SOUND_SPEED = 44,    // bulk sound speed of the EOS at the same state
+    X_END = 45,          // unwrapped position at the end of the last step: 45..47; a change
+                         // between runs (change_box remap, displace_atoms) leaves the state stale
+    VGRAD = 48,          // velocity gradient L of the last force evaluation, row-major: 48..56;
+                         // the limited viscosity reconstructs the velocities of a pair from it
     NCOLUMNS = 57
   };
   // number of leading columns documented as per-atom output of the fix

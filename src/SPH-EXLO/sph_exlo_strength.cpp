@@ -104,7 +104,8 @@ namespace {
   const Entry strength_table[] = {
       {"none", &create_model<StrengthModel, NoStrength, ParamList &>},
       {"elastic", &create_model<StrengthModel, ElasticStrength, ParamList &>},
-      {"elastic-perfectly-plastic", &create_model<StrengthModel, ElasticPerfectlyPlastic, ParamList &>},
+      {"elastic-perfectly-plastic",
+       &create_model<StrengthModel, ElasticPerfectlyPlastic, ParamList &>},
       {"johnson-cook", &create_model<StrengthModel, JohnsonCook, ParamList &>},
   };
 }    // namespace

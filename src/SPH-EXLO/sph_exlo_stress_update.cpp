@@ -24,8 +24,8 @@ namespace StressUpdate {
     }
   }    // namespace
 
-  void pressure_and_sound_speed(const Material &mat, double rho, double e, bool failed,
-                                double &p, double &c)
+  void pressure_and_sound_speed(const Material &mat, double rho, double e, bool failed, double &p,
+                                double &c)
   {
     p = mat.eos->pressure(rho, e);
     if (failed && p < 0.0) p = 0.0;

@@ -19,8 +19,8 @@ namespace StressUpdate {
 
   // pressure and sound speed of the material at density rho and energy e; failed
   // material carries no tension
-  void pressure_and_sound_speed(const Material &mat, double rho, double e, bool failed,
-                                double &p, double &c);
+  void pressure_and_sound_speed(const Material &mat, double rho, double e, bool failed, double &p,
+                                double &c);
 
   // the same at the stored density and energy, stored in the row
   void equation_of_state(const Material &mat, double *s);

@@ -78,8 +78,7 @@ inline void jaumann_deviator_rate(const double *s, const double L[3][3], double 
   const double wyz = 0.5 * (L[1][2] - L[2][1]);
 
   // full symmetric S as 3x3
-  const double S[3][3] = {
-      {s[XX], s[XY], s[XZ]}, {s[XY], s[YY], s[YZ]}, {s[XZ], s[YZ], s[ZZ]}};
+  const double S[3][3] = {{s[XX], s[XY], s[XZ]}, {s[XY], s[YY], s[YZ]}, {s[XZ], s[YZ], s[ZZ]}};
   const double W[3][3] = {{0.0, wxy, wxz}, {-wxy, 0.0, wyz}, {-wxz, -wyz, 0.0}};
 
   // R = W S - S W is symmetric when S is symmetric and W skew
@@ -116,8 +115,8 @@ inline void symmetric_eigen(const double *s, double *eval, double evec[3][3])
         if (a[p][q] == 0.0) continue;
         // rotation angle that annihilates a[p][q] (Golub & Van Loan, Alg. 8.4.1)
         const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-        const double t = (theta >= 0.0 ? 1.0 : -1.0) /
-            (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
+        const double t =
+            (theta >= 0.0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
         const double c = 1.0 / std::sqrt(t * t + 1.0);
         const double sn = t * c;
         for (int k = 0; k < 3; k++) {

@@ -52,8 +52,7 @@ struct MonaghanViscosity {
   }
 
   // Pi of a compression vdotr < 0 (the caller has checked the sign); compression = -mu
-  inline double pi_of(double vdotr, double rsq, double csum, double dsum,
-                      double &compression) const
+  inline double pi_of(double vdotr, double rsq, double csum, double dsum, double &compression) const
   {
     const double mu = h * vdotr / (rsq + eta_h2);
     compression = -mu;
@@ -62,8 +61,8 @@ struct MonaghanViscosity {
 
   // compression is -mu >= 0 for an approaching pair and 0 otherwise
   template <int DIM, class SideA, class SideB, class Vector>
-  inline double pi(const SideA &a, const SideB &b, const Vector & /*del*/, double vdotr,
-                   double rsq, double &compression) const
+  inline double pi(const SideA &a, const SideB &b, const Vector & /*del*/, double vdotr, double rsq,
+                   double &compression) const
   {
     // evaluated for every pair and selected, so that a vector loop needs no jump
     double mu;
@@ -132,8 +131,8 @@ struct LimitedViscosity {
   }
 
   template <int DIM, class SideA, class SideB, class Vector>
-  inline double pi(const SideA &a, const SideB &b, const Vector &del, double vdotr,
-                   double rsq, double &compression) const
+  inline double pi(const SideA &a, const SideB &b, const Vector &del, double vdotr, double rsq,
+                   double &compression) const
   {
     const double ga = projection<DIM>(a.L, del), gb = projection<DIM>(b.L, del);
     const double reconstructed = vdotr - 0.5 * van_leer(ga, gb) * (ga + gb);
@@ -199,8 +198,8 @@ struct BalsaraViscosity {
   }
 
   template <int DIM, class SideA, class SideB, class Vector>
-  inline double pi(const SideA &a, const SideB &b, const Vector & /*del*/, double vdotr,
-                   double rsq, double &compression) const
+  inline double pi(const SideA &a, const SideB &b, const Vector & /*del*/, double vdotr, double rsq,
+                   double &compression) const
   {
     const double f = 0.5 * (factor<DIM>(a.L, a.c, base.h) + factor<DIM>(b.L, b.c, base.h));
     double mu;
@@ -241,13 +240,21 @@ inline ViscosityModel make_viscosity(ViscosityType type, double alpha, double be
 // whether a model reads the velocity gradient of the last step (of ghost atoms too)
 inline bool needs_gradient(const ViscosityModel &model)
 {
-  return std::visit([](const auto &m) { return std::decay_t<decltype(m)>::NEEDS_GRADIENT; }, model);
+  return std::visit(
+      [](const auto &m) {
+        return std::decay_t<decltype(m)>::NEEDS_GRADIENT;
+      },
+      model);
 }
 
 // the largest stable Courant factor of a model
 inline double stable_cfl(const ViscosityModel &model)
 {
-  return std::visit([](const auto &m) { return std::decay_t<decltype(m)>::STABLE_CFL; }, model);
+  return std::visit(
+      [](const auto &m) {
+        return std::decay_t<decltype(m)>::STABLE_CFL;
+      },
+      model);
 }
 
 struct ViscosityModelName {

@@ -49,8 +49,7 @@ template <class F> std::string material_error(F f)
 }
 
 // EXPECT that f throws MaterialError whose message contains every fragment
-template <class F>
-void expect_error(F f, const std::vector<std::string> &fragments)
+template <class F> void expect_error(F f, const std::vector<std::string> &fragments)
 {
   const std::string msg = material_error(f);
   ASSERT_FALSE(msg.empty()) << "no MaterialError thrown";
@@ -146,7 +145,7 @@ TEST(MieGruneisen, SoundSpeedMatchesFiniteDifference)
   const auto eos = armco();
   // points in expansion, compression and in the linear continuation beyond mu_max = 1;
   // none on a branch join
-  const double states[][2] = {{0.95 * RHO0, 1.0e5}, {0.99 * RHO0, 0.0}, {1.1 * RHO0, 1.0e5},
+  const double states[][2] = {{0.95 * RHO0, 1.0e5}, {0.99 * RHO0, 0.0},  {1.1 * RHO0, 1.0e5},
                               {1.5 * RHO0, 5.0e5},  {2.5 * RHO0, 1.0e6}, {1.02 * RHO0, 3.0e6}};
   for (const auto &st : states) {
     const double rho = st[0], e = st[1];
@@ -202,8 +201,8 @@ TEST(MieGruneisen, FiniteAndMonotoneBeyondCompressionLimit)
   const double a = 1.0 - 0.5 * GAMMA0, b = S - 1.0, mm = 1.0;
   const double den = 1.0 - b * mm;    // 0.2
   const double pmax = K * mm * (1.0 + a * mm) / (den * den);
-  const double slope = K * ((1.0 + 2.0 * a * mm) * den + 2.0 * b * mm * (1.0 + a * mm)) /
-      (den * den * den);
+  const double slope =
+      K * ((1.0 + 2.0 * a * mm) * den + 2.0 * b * mm * (1.0 + a * mm)) / (den * den * den);
   const double mu = 2.0;    // rho = 3 rho0
   const double expected = pmax + slope * (mu - mm) + GAMMA0 * RHO0 * e;
   EXPECT_NEAR(eos->pressure(3.0 * RHO0, e), expected, 1.0e-12 * expected);
@@ -425,12 +424,12 @@ namespace {
 
 // aluminium, Tillotson parameters of Melosh (1989) (potentials/aluminium.sphexlo), SI
 constexpr double RHO_AL = 2700.0;
-constexpr double T_A = 75.2e9, T_B = 65.0e9, T_a = 0.5, T_b = 1.63, T_alpha = 5.0,
-                 T_beta = 5.0, T_E0 = 5.0e6, T_EIV = 3.0e6, T_ECV = 13.9e6;
+constexpr double T_A = 75.2e9, T_B = 65.0e9, T_a = 0.5, T_b = 1.63, T_alpha = 5.0, T_beta = 5.0,
+                 T_E0 = 5.0e6, T_EIV = 3.0e6, T_ECV = 13.9e6;
 
-const std::vector<std::string> AL_TOKENS = {"A",     "75.2e9", "B",   "65.0e9", "a",   "0.5",
-                                            "b",     "1.63",   "alpha", "5",    "beta", "5",
-                                            "E0",    "5.0e6",  "Eiv", "3.0e6",  "Ecv", "13.9e6"};
+const std::vector<std::string> AL_TOKENS = {"A",  "75.2e9", "B",     "65.0e9", "a",    "0.5",
+                                            "b",  "1.63",   "alpha", "5",      "beta", "5",
+                                            "E0", "5.0e6",  "Eiv",   "3.0e6",  "Ecv",  "13.9e6"};
 
 TillotsonEOS tillotson_al(std::vector<std::string> tokens = AL_TOKENS)
 {
@@ -565,12 +564,12 @@ TEST(Tillotson, SoundSpeedMatchesFiniteDifference)
   const struct {
     double rho, e;
     R region;
-  } states[] = {{3240.0, 1.0e6, R::COMPRESSED},      {4000.0, 2.0e7, R::COMPRESSED},
-                {2800.0, 5.0e5, R::COMPRESSED},      {2430.0, 1.0e6, R::COLD_EXPANDED},
-                {2600.0, 2.5e6, R::COLD_EXPANDED},   {2160.0, 8.0e6, R::HYBRID},
-                {1000.0, 12.0e6, R::HYBRID},         {1800.0, 5.0e6, R::HYBRID},
-                {2500.0, 12.0e6, R::HYBRID},         {1350.0, 2.0e7, R::HOT_EXPANDED},
-                {500.0, 1.5e7, R::HOT_EXPANDED},     {2400.0, 5.0e7, R::HOT_EXPANDED}};
+  } states[] = {{3240.0, 1.0e6, R::COMPRESSED},    {4000.0, 2.0e7, R::COMPRESSED},
+                {2800.0, 5.0e5, R::COMPRESSED},    {2430.0, 1.0e6, R::COLD_EXPANDED},
+                {2600.0, 2.5e6, R::COLD_EXPANDED}, {2160.0, 8.0e6, R::HYBRID},
+                {1000.0, 12.0e6, R::HYBRID},       {1800.0, 5.0e6, R::HYBRID},
+                {2500.0, 12.0e6, R::HYBRID},       {1350.0, 2.0e7, R::HOT_EXPANDED},
+                {500.0, 1.5e7, R::HOT_EXPANDED},   {2400.0, 5.0e7, R::HOT_EXPANDED}};
   for (const auto &st : states) {
     ASSERT_EQ(eos.region(st.rho, st.e), st.region) << "rho " << st.rho << " e " << st.e;
     const double c2 = eos.sound_speed_sq(st.rho, st.e);
@@ -754,11 +753,26 @@ TEST(EOSFactory, ParameterErrorsNameTheKey)
       },
       {"unknown", "'s'"});
   // non-numeric value (ParamList itself rejects it)
-  expect_error([] { ParamList p("eos mie-gruneisen", {"c0", "fast", "s", "1.8"}); },
-               {"c0", "'fast'"});
-  expect_error([] { ParamList p("eos mie-gruneisen", {"c0", "3630x"}); }, {"c0", "3630x"});
-  expect_error([] { ParamList p("eos mie-gruneisen", {"c0", "nan"}); }, {"c0"});
-  expect_error([] { ParamList p("eos mie-gruneisen", {"c0", "1e999"}); }, {"c0"});
+  expect_error(
+      [] {
+        ParamList p("eos mie-gruneisen", {"c0", "fast", "s", "1.8"});
+      },
+      {"c0", "'fast'"});
+  expect_error(
+      [] {
+        ParamList p("eos mie-gruneisen", {"c0", "3630x"});
+      },
+      {"c0", "3630x"});
+  expect_error(
+      [] {
+        ParamList p("eos mie-gruneisen", {"c0", "nan"});
+      },
+      {"c0"});
+  expect_error(
+      [] {
+        ParamList p("eos mie-gruneisen", {"c0", "1e999"});
+      },
+      {"c0"});
   // negative / out of range values
   expect_error(
       [] {
@@ -785,7 +799,11 @@ TEST(EOSFactory, ParameterErrorsNameTheKey)
       },
       {"gamma", "non-negative"});
   for (const char *limit : {"0", "1", "1.5", "-0.2"})
-    expect_error([limit] { armco({"compression_limit", limit}); }, {"compression_limit"});
+    expect_error(
+        [limit] {
+          armco({"compression_limit", limit});
+        },
+        {"compression_limit"});
 }
 
 TEST(EOSFactory, TaitParameterErrorsNameTheKey)
@@ -871,8 +889,10 @@ TEST(ShippedFiles, AluminiumAndTillotsonIron)
   EXPECT_STREQ(al[0].eos->style(), "tillotson");
   // the file's set gives the hand values of the Tillotson tests (same parameters)
   const TillotsonEOS ref = tillotson_al();
-  for (const auto &st : {std::pair<double, double>{3240.0, 1.0e6}, {2430.0, 1.0e6},
-                         {2160.0, 8.0e6}, {1350.0, 2.0e7}})
+  for (const auto &st : {std::pair<double, double>{3240.0, 1.0e6},
+                         {2430.0, 1.0e6},
+                         {2160.0, 8.0e6},
+                         {1350.0, 2.0e7}})
     EXPECT_DOUBLE_EQ(al[0].eos->pressure(st.first, st.second), ref.pressure(st.first, st.second));
   EXPECT_NEAR(al[0].eos->reference_sound_speed(), 5277.49, 0.01);
   EXPECT_EQ(al[1].name, "Al6061T6");

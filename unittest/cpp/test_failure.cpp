@@ -46,7 +46,8 @@ TEST(Failure, NoneAndErrors)
   ParamList p("failure none", {});
   auto f = make_failure("none", p);
   EXPECT_FALSE(f->active());
-  EXPECT_NE(failure_error("pmin", {"pmin", "1.0e9"}).find("pmin must be negative"), std::string::npos);
+  EXPECT_NE(failure_error("pmin", {"pmin", "1.0e9"}).find("pmin must be negative"),
+            std::string::npos);
   EXPECT_NE(failure_error("pmin", {}).find("missing required keyword 'pmin'"), std::string::npos);
   EXPECT_NE(failure_error("crack", {}).find("unknown failure style 'crack'"), std::string::npos);
   EXPECT_NE(failure_error("principal-stress", {"smax", "-1"}).find("smax must be positive"),

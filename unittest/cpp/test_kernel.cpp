@@ -233,8 +233,7 @@ TEST(Kernel, DerivativeFiniteAtOrigin)
   EXPECT_DOUBLE_EQ(cubic.dw_over_r(0.0), -3.0 / (M_PI * std::pow(h, 5)));
   EXPECT_DOUBLE_EQ(wend.dw_over_r(0.0), -5.0 * 7.0 / (4.0 * M_PI * std::pow(h, 4)));
   EXPECT_DOUBLE_EQ(wend4_2.dw_over_r(0.0), -14.0 / 3.0 * 9.0 / (4.0 * M_PI * std::pow(h, 4)));
-  EXPECT_DOUBLE_EQ(wend4_3.dw_over_r(0.0),
-                   -14.0 / 3.0 * 495.0 / (256.0 * M_PI * std::pow(h, 5)));
+  EXPECT_DOUBLE_EQ(wend4_3.dw_over_r(0.0), -14.0 / 3.0 * 495.0 / (256.0 * M_PI * std::pow(h, 5)));
   for (const auto &c : all_cases()) {
     const Kernel k(c.type, c.dim, c.h);
     EXPECT_TRUE(std::isfinite(k.dw_over_r(0.0))) << label(c);

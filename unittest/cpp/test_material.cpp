@@ -68,19 +68,19 @@ testing::AssertionResult parse_fails(const std::string &text, int line,
 TEST(MaterialFile, ValidTwoMaterials)
 {
   const std::string text = lines({
-      "# two materials",                                                      // 1
-      "",                                                                     // 2
-      "material ArmcoIron   # the paper's iron",                              // 3
-      "  units     si",                                                       // 4
-      "  density   7850.0",                                                   // 5
-      "  eos       mie-gruneisen  c0 3630.0  s 1.8  gamma 1.81",              // 6
-      "  strength  elastic-perfectly-plastic  shear 80.0e9  yield 0.6e9",     // 7
-      "end",                                                                  // 8
-      "material Water",                                                       // 9
-      "\tunits real",                                                         // 10
-      "  density 1000   # kg/m^3",                                            // 11
-      "  eos linear c0 1480",                                                 // 12
-      "end",                                                                  // 13
+      "# two materials",                                                     // 1
+      "",                                                                    // 2
+      "material ArmcoIron   # the paper's iron",                             // 3
+      "  units     si",                                                      // 4
+      "  density   7850.0",                                                  // 5
+      "  eos       mie-gruneisen  c0 3630.0  s 1.8  gamma 1.81",             // 6
+      "  strength  elastic-perfectly-plastic  shear 80.0e9  yield 0.6e9",    // 7
+      "end",                                                                 // 8
+      "material Water",                                                      // 9
+      "\tunits real",                                                        // 10
+      "  density 1000   # kg/m^3",                                           // 11
+      "  eos linear c0 1480",                                                // 12
+      "end",                                                                 // 13
   });
   const auto mats = parse_material_text(text, SOURCE);
   ASSERT_EQ(mats.size(), 2u);
@@ -132,12 +132,8 @@ TEST(MaterialFile, ShippedIronFile)
   EXPECT_NEAR(armco->reference_longitudinal_speed(), 5173.49, 0.01);
   // the elastic and hydrodynamic variants (looked up by name: the file may grow)
   for (const auto &m : mats) {
-    if (m.name == "ArmcoIronElastic") {
-      EXPECT_STREQ(m.strength->style(), "elastic");
-    }
-    if (m.name == "ArmcoIronHydro") {
-      EXPECT_STREQ(m.strength->style(), "none");
-    }
+    if (m.name == "ArmcoIronElastic") { EXPECT_STREQ(m.strength->style(), "elastic"); }
+    if (m.name == "ArmcoIronHydro") { EXPECT_STREQ(m.strength->style(), "none"); }
   }
 }
 
@@ -199,7 +195,10 @@ TEST(MaterialFileErrors, InvisibleCharactersAreShown)
   EXPECT_TRUE(parse_fails(lines({"# a", "\xEF\xBB\xBFmaterial A", "end"}), 2,
                           {"got '\\xef\\xbb\\xbfmaterial'"}));
   // a non-breaking space glues two words together
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density\xC2\xA0" "7850", "end"}),
+  EXPECT_TRUE(parse_fails(lines({"material A", "  units si",
+                                 "  density\xC2\xA0"
+                                 "7850",
+                                 "end"}),
                           3, {"unknown keyword 'density\\xc2\\xa07850'"}));
   // control characters, a NUL among them, do not cut or garble the message
   const std::string nul(1, '\0');
@@ -283,14 +282,15 @@ TEST(MaterialFile, PlausibilityFromThePhysics)
 {
   // a pressure that falls under compression (Mie-Grueneisen with s 0 and Gamma 5 turns
   // over at 1.26 rho0) is impossible: an error at the eos line
-  EXPECT_TRUE(parse_fails(lines({"material Soft", "  units si", "  density 7850",
-                                 "  eos mie-gruneisen c0 3630 s 0 gamma 5",
-                                 "  strength elastic-perfectly-plastic shear 80e9 yield 0.6e9",
-                                 "end"}),
-                          4, {"the pressure does not increase with density at 1.26 rho0"}));
+  EXPECT_TRUE(
+      parse_fails(lines({"material Soft", "  units si", "  density 7850",
+                         "  eos mie-gruneisen c0 3630 s 0 gamma 5",
+                         "  strength elastic-perfectly-plastic shear 80e9 yield 0.6e9", "end"}),
+                  4, {"the pressure does not increase with density at 1.26 rho0"}));
   // iron in g/cm^3 in an si file: Poisson ratio -0.99 and c_L 117 km/s, warnings
   const auto gcc = parse_material_text(
-      lines({"material Gcc", "  units si", "  density 7.85", "  eos mie-gruneisen c0 3630 s 1.8 gamma 1.81",
+      lines({"material Gcc", "  units si", "  density 7.85",
+             "  eos mie-gruneisen c0 3630 s 1.8 gamma 1.81",
              "  strength elastic-perfectly-plastic shear 80e9 yield 0.6e9", "end"}),
       SOURCE);
   ASSERT_EQ(gcc[0].warnings.size(), 2u);
@@ -298,13 +298,15 @@ TEST(MaterialFile, PlausibilityFromThePhysics)
   EXPECT_NE(gcc[0].warnings[1].find("116625 m/s"), std::string::npos) << gcc[0].warnings[1];
   // the same in cgs is iron: no warning
   const auto cgs = parse_material_text(
-      lines({"material Cgs", "  units cgs", "  density 7.85", "  eos mie-gruneisen c0 3.63e5 s 1.8 gamma 1.81",
+      lines({"material Cgs", "  units cgs", "  density 7.85",
+             "  eos mie-gruneisen c0 3.63e5 s 1.8 gamma 1.81",
              "  strength elastic-perfectly-plastic shear 80e10 yield 0.6e10", "end"}),
       SOURCE);
   EXPECT_TRUE(cgs[0].warnings.empty()) << cgs[0].warnings.front();
   // a yield stress of 0.6 (Pa)
   const auto soft = parse_material_text(
-      lines({"material Pa", "  units si", "  density 7850", "  eos mie-gruneisen c0 3630 s 1.8 gamma 1.81",
+      lines({"material Pa", "  units si", "  density 7850",
+             "  eos mie-gruneisen c0 3630 s 1.8 gamma 1.81",
              "  strength elastic-perfectly-plastic shear 80e9 yield 0.6", "end"}),
       SOURCE);
   ASSERT_EQ(soft[0].warnings.size(), 1u);
@@ -346,31 +348,31 @@ TEST(MaterialFileErrors, ParametersWhoseProductsOverflow)
 {
   // found by the fuzz test: each number is finite, but the model is not. Refused at the
   // model's line instead of giving infinite or NaN pressures in the first step
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1000",
-                                 "  eos linear c0 1e200", "end"}),
-                          4, {"material A: eos linear: reference sound speed 1e+200",
-                              "is out of range"}));
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1000",
-                                 "  eos tait c0 1480 gamma 1e30", "end"}),
-                          4, {"eos tait: a parameter is out of range", "(1.1 rho0)", "inf"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density 1000", "  eos linear c0 1e200", "end"}), 4,
+      {"material A: eos linear: reference sound speed 1e+200", "is out of range"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density 1000", "  eos tait c0 1480 gamma 1e30", "end"}),
+      4, {"eos tait: a parameter is out of range", "(1.1 rho0)", "inf"}));
   EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1000",
                                  "  eos ideal-gas gamma 1.4 c0 1e154", "end"}),
                           4, {"eos ideal-gas: a parameter is out of range"}));
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1e308",
-                                 "  eos linear c0 1", "end"}),
-                          4, {"eos linear: density 1e+308 is out of range"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density 1e308", "  eos linear c0 1", "end"}), 4,
+      {"eos linear: density 1e+308 is out of range"}));
   EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1e-300",
                                  "  eos linear c0 1", "  strength elastic shear 1e10", "end"}),
-                          5, {"strength elastic: shear modulus 1e+10 is out of range for density "
-                              "1e-300"}));
+                          5,
+                          {"strength elastic: shear modulus 1e+10 is out of range for density "
+                           "1e-300"}));
 }
 
 TEST(MaterialFileErrors, MissingEnd)
 {
   // at end of file: reported at the unterminated block's 'material' line
-  EXPECT_TRUE(parse_fails(lines({"", "material A", "  units si", "  density 1",
-                                 "  eos linear c0 1"}),
-                          2, {"material A", "missing 'end'"}));
+  EXPECT_TRUE(
+      parse_fails(lines({"", "material A", "  units si", "  density 1", "  eos linear c0 1"}), 2,
+                  {"material A", "missing 'end'"}));
   // before the next block: reported at the second 'material' line
   EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1", "  eos linear c0 1",
                                  "material B", "  units si", "end"}),
@@ -379,9 +381,9 @@ TEST(MaterialFileErrors, MissingEnd)
 
 TEST(MaterialFileErrors, UnknownKeywordInBlock)
 {
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  densty 1", "  eos linear c0 1",
-                                 "end"}),
-                          3, {"unknown keyword 'densty'"}));
+  EXPECT_TRUE(
+      parse_fails(lines({"material A", "  units si", "  densty 1", "  eos linear c0 1", "end"}), 3,
+                  {"unknown keyword 'densty'"}));
 }
 
 TEST(MaterialFileErrors, MissingUnits)
@@ -398,28 +400,28 @@ TEST(MaterialFileErrors, MissingDensity)
 
 TEST(MaterialFileErrors, MissingEos)
 {
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1",
-                                 "  strength elastic shear 1", "end"}),
-                          1, {"material A", "missing 'eos'"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density 1", "  strength elastic shear 1", "end"}), 1,
+      {"material A", "missing 'eos'"}));
 }
 
 TEST(MaterialFileErrors, BadDensity)
 {
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density -7850",
-                                 "  eos linear c0 1", "end"}),
-                          3, {"density", "positive"}));
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 0", "  eos linear c0 1",
-                                 "end"}),
-                          3, {"density", "positive"}));
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density heavy",
-                                 "  eos linear c0 1", "end"}),
-                          3, {"density", "'heavy'"}));
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 7850kg",
-                                 "  eos linear c0 1", "end"}),
-                          3, {"density", "'7850kg'"}));
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 7850 8000",
-                                 "  eos linear c0 1", "end"}),
-                          3, {"density"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density -7850", "  eos linear c0 1", "end"}), 3,
+      {"density", "positive"}));
+  EXPECT_TRUE(
+      parse_fails(lines({"material A", "  units si", "  density 0", "  eos linear c0 1", "end"}), 3,
+                  {"density", "positive"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density heavy", "  eos linear c0 1", "end"}), 3,
+      {"density", "'heavy'"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density 7850kg", "  eos linear c0 1", "end"}), 3,
+      {"density", "'7850kg'"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density 7850 8000", "  eos linear c0 1", "end"}), 3,
+      {"density"}));
 }
 
 TEST(MaterialFileErrors, DuplicateMaterial)
@@ -434,9 +436,9 @@ TEST(MaterialFileErrors, DuplicateMaterial)
 
 TEST(MaterialFileErrors, UnknownEosStyle)
 {
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1",
-                                 "  eos jwl a 1", "end"}),
-                          4, {"material A", "unknown eos style 'jwl'"}));
+  EXPECT_TRUE(
+      parse_fails(lines({"material A", "  units si", "  density 1", "  eos jwl a 1", "end"}), 4,
+                  {"material A", "unknown eos style 'jwl'"}));
 }
 
 TEST(MaterialFileErrors, UnknownStrengthStyle)
@@ -451,10 +453,10 @@ TEST(MaterialFileErrors, EosKeyWithoutValue)
   EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1",
                                  "  eos mie-gruneisen c0 3630 s 1.8 gamma", "end"}),
                           4, {"keyword 'gamma' has no value"}));
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1",
-                                 "  eos mie-gruneisen c0 3630 s 1.8 gamma 1.81",
-                                 "  strength elastic shear", "end"}),
-                          5, {"keyword 'shear' has no value"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density 1",
+             "  eos mie-gruneisen c0 3630 s 1.8 gamma 1.81", "  strength elastic shear", "end"}),
+      5, {"keyword 'shear' has no value"}));
 }
 
 TEST(MaterialFileErrors, EosParameterErrors)
@@ -464,23 +466,23 @@ TEST(MaterialFileErrors, EosParameterErrors)
                                  "  eos mie-gruneisen c0 3630 s 1.8 c0 4000 gamma 1.81", "end"}),
                           4, {"keyword 'c0' given twice"}));
   // unknown key
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1",
-                                 "  eos linear c0 3630 gamma 2", "end"}),
-                          4, {"unknown keyword 'gamma'"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density 1", "  eos linear c0 3630 gamma 2", "end"}), 4,
+      {"unknown keyword 'gamma'"}));
   // missing key
   EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1",
                                  "  eos mie-gruneisen c0 3630 gamma 2", "end"}),
                           4, {"missing required keyword 's'"}));
   // non-numeric and negative values
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1",
-                                 "  eos linear c0 fast", "end"}),
-                          4, {"c0", "'fast'"}));
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1",
-                                 "  eos linear c0 -3", "end"}),
-                          4, {"c0", "positive"}));
+  EXPECT_TRUE(
+      parse_fails(lines({"material A", "  units si", "  density 1", "  eos linear c0 fast", "end"}),
+                  4, {"c0", "'fast'"}));
+  EXPECT_TRUE(
+      parse_fails(lines({"material A", "  units si", "  density 1", "  eos linear c0 -3", "end"}),
+                  4, {"c0", "positive"}));
   // strength keys are checked the same way, at the strength line
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1", "  eos linear c0 1",
-                                 "", "  strength elastic-perfectly-plastic shear 1e9", "end"}),
+  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1", "  eos linear c0 1", "",
+                                 "  strength elastic-perfectly-plastic shear 1e9", "end"}),
                           6, {"missing required keyword 'yield'"}));
 }
 
@@ -488,10 +490,10 @@ TEST(MaterialFileErrors, TextBeforeMaterial)
 {
   EXPECT_TRUE(parse_fails(lines({"# header", "units si", "material A", "end"}), 2,
                           {"expected 'material NAME'", "'units'"}));
-  EXPECT_TRUE(parse_fails(lines({"material", "  units si", "end"}), 1,
-                          {"expected 'material NAME'"}));
-  EXPECT_TRUE(parse_fails(lines({"material A B", "  units si", "end"}), 1,
-                          {"expected 'material NAME'"}));
+  EXPECT_TRUE(
+      parse_fails(lines({"material", "  units si", "end"}), 1, {"expected 'material NAME'"}));
+  EXPECT_TRUE(
+      parse_fails(lines({"material A B", "  units si", "end"}), 1, {"expected 'material NAME'"}));
   // stray text after a complete block
   std::vector<std::string> l = ARMCO;
   l.push_back("density 7850");
@@ -526,9 +528,9 @@ TEST(MaterialFileErrors, MalformedLines)
   EXPECT_TRUE(parse_fails(lines({"material A", "  units", "end"}), 2, {"'units STYLE'"}));
   EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1", "  eos", "end"}), 4,
                           {"'eos STYLE"}));
-  EXPECT_TRUE(parse_fails(lines({"material A", "  units si", "  density 1", "  eos linear c0 1",
-                                 "  strength", "end"}),
-                          5, {"'strength STYLE"}));
+  EXPECT_TRUE(parse_fails(
+      lines({"material A", "  units si", "  density 1", "  eos linear c0 1", "  strength", "end"}),
+      5, {"'strength STYLE"}));
 }
 
 TEST(ParamList, NumbersAndKeys)
@@ -545,8 +547,8 @@ TEST(ParamList, NumbersAndKeys)
   EXPECT_DOUBLE_EQ(parse_number("5.", "x"), 5.0);
   EXPECT_DOUBLE_EQ(parse_number("1E3", "x"), 1000.0);
   EXPECT_DOUBLE_EQ(parse_number("-0", "x"), 0.0);
-  for (const char *bad : {"0x10", "0x1p3", "nan", "-inf", "infinity", "1e", "1e+", ".", "-",
-                          "+-1", "1 ", "e5", "1,5", "1e-400"})
+  for (const char *bad : {"0x10", "0x1p3", "nan", "-inf", "infinity", "1e", "1e+", ".", "-", "+-1",
+                          "1 ", "e5", "1,5", "1e-400"})
     EXPECT_THROW(parse_number(bad, "x"), MaterialError) << bad;
   // underflow and overflow are out of range, not "not a number"
   try {

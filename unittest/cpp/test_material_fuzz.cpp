@@ -103,26 +103,81 @@ bool is_number(const std::string &word)
 
 // values that break naive parsers and models
 const std::vector<std::string> NASTY_NUMBERS = {
-    "nan", "NaN", "-nan", "inf", "-inf", "infinity", "1e308", "-1e308", "1.7976931348623157e308",
-    "1e309", "-1e309", "1e-308", "4.9e-324", "1e-320", "-1e-300", "0", "-0", "0.0", "-1", "1",
-    "1e-30", "1e30", "1e150", "1e154", "1e200", "0x1p3", "0x10", "1e", "1e+", "+", "-", ".",
-    "--1", "1..0", "1,5", "1.0.0", "1e1e1", "+-0", "00000000000000001", std::string(400, '9'),
-    "0." + std::string(400, '0') + "1", std::string(5000, '1'),
+    "nan",
+    "NaN",
+    "-nan",
+    "inf",
+    "-inf",
+    "infinity",
+    "1e308",
+    "-1e308",
+    "1.7976931348623157e308",
+    "1e309",
+    "-1e309",
+    "1e-308",
+    "4.9e-324",
+    "1e-320",
+    "-1e-300",
+    "0",
+    "-0",
+    "0.0",
+    "-1",
+    "1",
+    "1e-30",
+    "1e30",
+    "1e150",
+    "1e154",
+    "1e200",
+    "0x1p3",
+    "0x10",
+    "1e",
+    "1e+",
+    "+",
+    "-",
+    ".",
+    "--1",
+    "1..0",
+    "1,5",
+    "1.0.0",
+    "1e1e1",
+    "+-0",
+    "00000000000000001",
+    std::string(400, '9'),
+    "0." + std::string(400, '0') + "1",
+    std::string(5000, '1'),
     "1" + std::string(3000, '0') + "e-3000",
 };
 
 // bytes and snippets to insert
 const std::vector<std::string> SNIPPETS = {
-    std::string(1, '\0'), "\r", "\n", "\r\n", "#", "\t", " ", "\xEF\xBB\xBF", "\xC2\xA0", "\xFF",
-    "end\n", "material X\n", "material\n", "e", "-", ".", "9", "\n  density 7850\n",
-    "\n  units si\n", "\n  strength none\n", "\n  failure pmin pmin -1e9\n",
+    std::string(1, '\0'),
+    "\r",
+    "\n",
+    "\r\n",
+    "#",
+    "\t",
+    " ",
+    "\xEF\xBB\xBF",
+    "\xC2\xA0",
+    "\xFF",
+    "end\n",
+    "material X\n",
+    "material\n",
+    "e",
+    "-",
+    ".",
+    "9",
+    "\n  density 7850\n",
+    "\n  units si\n",
+    "\n  strength none\n",
+    "\n  failure pmin pmin -1e9\n",
 };
 
 // a growing list of the words seen in the shipped files (keywords, styles, keys, names)
 std::vector<std::string> vocabulary(const std::vector<std::string> &texts)
 {
-  std::vector<std::string> vocab = {"material", "end", "units", "density", "eos", "strength",
-                                    "failure", "none"};
+  std::vector<std::string> vocab = {"material", "end",      "units",   "density",
+                                    "eos",      "strength", "failure", "none"};
   for (const auto &text : texts)
     for (const auto &line : split_lines(text)) {
       const std::string code = line.substr(0, line.find('#'));
@@ -153,8 +208,8 @@ enum Mutation {
 };
 
 const char *const MUTATION_NAMES[NUM_MUTATIONS] = {
-    "flip-bit",       "set-byte",  "delete-bytes", "insert-snippet", "delete-line",
-    "duplicate-line", "swap-lines", "truncate",    "nasty-number",   "replace-word",
+    "flip-bit",       "set-byte",    "delete-bytes", "insert-snippet", "delete-line",
+    "duplicate-line", "swap-lines",  "truncate",     "nasty-number",   "replace-word",
     "duplicate-word", "delete-word", "foreign-line"};
 
 void mutate(std::string &text, Mutation kind, Random &rnd, const std::vector<std::string> &texts,
@@ -284,8 +339,8 @@ TEST(MaterialFileFuzz, MutatedShippedFiles)
     std::string applied;
     const int count = 1 + static_cast<int>(rnd.below(4));
     for (int j = 0; j < count; j++) {
-      const std::size_t pick =
-          j == 0 ? (k / texts.size()) % NUM_MUTATIONS : rnd.below(NUM_MUTATIONS);
+      const std::size_t pick = j == 0 ? (k / texts.size()) % NUM_MUTATIONS
+                                      : rnd.below(NUM_MUTATIONS);
       const auto kind = static_cast<Mutation>(pick);
       mutate(text, kind, rnd, texts, vocab);
       per_mutation[kind]++;

@@ -189,8 +189,7 @@ TEST(Mirror, VelocityNoSlip)
           EXPECT_EQ(vm[k], -v[k]) << "axis " << axis << " component " << k;
       }
       // the mean of particle and image velocity is the wall velocity (V along the normal)
-      for (int k = 0; k < 3; k++)
-        EXPECT_NEAR(0.5 * (v[k] + vm[k]), k == axis ? V : 0.0, 1e-12);
+      for (int k = 0; k < 3; k++) EXPECT_NEAR(0.5 * (v[k] + vm[k]), k == axis ? V : 0.0, 1e-12);
     }
 }
 
@@ -220,12 +219,14 @@ TEST(Mirror, StressIsRSRForEachAxis)
     to_matrix(sm, got);
     for (int a = 0; a < 3; a++)
       for (int b = 0; b < 3; b++)
-        EXPECT_DOUBLE_EQ(got[a][b], expected[a][b]) << "axis " << axis << " (" << a << "," << b << ")";
+        EXPECT_DOUBLE_EQ(got[a][b], expected[a][b])
+            << "axis " << axis << " (" << a << "," << b << ")";
     // the normal components are unchanged, exactly one shear pair per axis flips sign
     for (int k = 0; k < 3; k++) EXPECT_EQ(sm[k], s[k]);
     int flipped = 0;
     for (int k = 3; k < 6; k++) {
-      if (sm[k] == -s[k]) flipped++;
+      if (sm[k] == -s[k])
+        flipped++;
       else
         EXPECT_EQ(sm[k], s[k]);
     }
@@ -289,7 +290,8 @@ TEST(Mirror, GradientOfTheMirroredField)
   const double L[9] = {1.0, 2.0, -3.0, 0.5, -1.5, 4.0, -2.5, 0.25, 0.75};
   const double v0[3] = {3.0, -1.0, 2.0};
   auto field = [&](const double *x, double *v) {
-    for (int k = 0; k < 3; k++) v[k] = v0[k] + L[3 * k] * x[0] + L[3 * k + 1] * x[1] + L[3 * k + 2] * x[2];
+    for (int k = 0; k < 3; k++)
+      v[k] = v0[k] + L[3 * k] * x[0] + L[3 * k + 1] * x[1] + L[3 * k + 2] * x[2];
   };
   for (int axis = 0; axis < 3; axis++)
     for (bool noslip : {false, true}) {

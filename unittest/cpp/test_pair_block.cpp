@@ -90,7 +90,8 @@ template <int TERMS, class Viscosity, KernelType K> void check_block(const Visco
     block_interactions<TERMS, Viscosity, K>(kern, visc, a, pack.row(0), block, 4);
     for (int k = 0; k < block.n; k++) {
       const int j = block.atom[k];
-      const double del[3] = {block.column(IN_DX)[k], block.column(IN_DY)[k], block.column(IN_DZ)[k]};
+      const double del[3] = {block.column(IN_DX)[k], block.column(IN_DY)[k],
+                             block.column(IN_DZ)[k]};
       PairRates r;
       pair_interaction<Cartesian, TERMS, Viscosity, K>(kern, visc, a, atoms.side(j), del,
                                                        block.column(IN_RSQ)[k], 1.0, 0.7, 4, r);
@@ -112,21 +113,40 @@ template <int TERMS, class Viscosity, KernelType K> void check_block(const Visco
 
 }    // namespace
 
-TEST(PairBlock, MonaghanCubic) { check_block<TERM_STRENGTH, MonaghanViscosity, KernelType::CUBIC_SPLINE>(MonaghanViscosity(1, 1, 0.01, H)); }
-TEST(PairBlock, LimitedCubic) { check_block<TERM_STRENGTH, LimitedViscosity, KernelType::CUBIC_SPLINE>(LimitedViscosity(1, 1, 0.01, H)); }
-TEST(PairBlock, BalsaraWendland2) { check_block<TERM_STRENGTH, BalsaraViscosity, KernelType::WENDLAND_C2>(BalsaraViscosity(1, 1, 0.01, H)); }
-TEST(PairBlock, LimitedWendland4) { check_block<TERM_STRENGTH, LimitedViscosity, KernelType::WENDLAND_C4>(LimitedViscosity(1, 1, 0.01, H)); }
+TEST(PairBlock, MonaghanCubic)
+{
+  check_block<TERM_STRENGTH, MonaghanViscosity, KernelType::CUBIC_SPLINE>(
+      MonaghanViscosity(1, 1, 0.01, H));
+}
+TEST(PairBlock, LimitedCubic)
+{
+  check_block<TERM_STRENGTH, LimitedViscosity, KernelType::CUBIC_SPLINE>(
+      LimitedViscosity(1, 1, 0.01, H));
+}
+TEST(PairBlock, BalsaraWendland2)
+{
+  check_block<TERM_STRENGTH, BalsaraViscosity, KernelType::WENDLAND_C2>(
+      BalsaraViscosity(1, 1, 0.01, H));
+}
+TEST(PairBlock, LimitedWendland4)
+{
+  check_block<TERM_STRENGTH, LimitedViscosity, KernelType::WENDLAND_C4>(
+      LimitedViscosity(1, 1, 0.01, H));
+}
 TEST(PairBlock, ArtificialStressAndXsph)
 {
-  check_block<TERM_STRENGTH | TERM_ART_STRESS | TERM_XSPH, MonaghanViscosity, KernelType::CUBIC_SPLINE>(
-      MonaghanViscosity(1, 1, 0.01, H));
+  check_block<TERM_STRENGTH | TERM_ART_STRESS | TERM_XSPH, MonaghanViscosity,
+              KernelType::CUBIC_SPLINE>(MonaghanViscosity(1, 1, 0.01, H));
 }
 TEST(PairBlock, AverageForm)
 {
   check_block<TERM_STRENGTH | TERM_AVERAGE, LimitedViscosity, KernelType::CUBIC_SPLINE>(
       LimitedViscosity(1, 1, 0.01, H));
 }
-TEST(PairBlock, HydrodynamicNoGradient) { check_block<0, MonaghanViscosity, KernelType::WENDLAND_C2>(MonaghanViscosity(0.5, 2, 0.01, H)); }
+TEST(PairBlock, HydrodynamicNoGradient)
+{
+  check_block<0, MonaghanViscosity, KernelType::WENDLAND_C2>(MonaghanViscosity(0.5, 2, 0.01, H));
+}
 
 // the records are padded to whole cache lines and start on 64-byte boundaries
 TEST(PairBlock, RecordsAreAlignedAndBounded)
@@ -139,7 +159,7 @@ TEST(PairBlock, RecordsAreAlignedAndBounded)
   const double bytes = records.bytes();
   records.reserve(80, 22);    // fewer atoms: no new storage
   EXPECT_EQ(records.bytes(), bytes);
-  records.reserve(101, 22);   // more: grows by a quarter at most plus a constant
+  records.reserve(101, 22);    // more: grows by a quarter at most plus a constant
   EXPECT_LE(records.bytes(), (1.25 * 101 + 16 + 1) * 24 * sizeof(double) + 64);
   EXPECT_EQ(reinterpret_cast<uintptr_t>(NeighbourBlock().column(OUT_ACC)) % 64, 0u);
 }

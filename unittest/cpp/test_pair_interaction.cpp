@@ -22,7 +22,8 @@ struct Particle {
 };
 
 // a pair with stress brackets A = sigma/rho^2 and p/rho^2 of its own per particle
-Particle particle(double x, double y, double z, double vx, double vy, double vz, double p, double sxy)
+Particle particle(double x, double y, double z, double vx, double vy, double vz, double p,
+                  double sxy)
 {
   Particle q{{x, y, z}, {vx, vy, vz}, {0, 0, 0, 0, 0, 0}, 0.0, RHO};
   const double inv = 1.0 / (RHO * RHO);
@@ -167,7 +168,7 @@ TEST(LimitedViscosity, VanishesForLinearFields)
   const double uniaxial[9] = {0, 0, 0, 0, 0, 0, 0, 0, -rate};
   const double shear[9] = {0, rate, 0, 0, 0, 0, 0, 0, 0};
   const double rotation[9] = {0, -rate, 0, rate, 0, 0, 0, 0, 0};
-  const double general[9] = {-rate, 0.3 * rate, 0.1 * rate, -0.2 * rate, -0.5 * rate,
+  const double general[9] = {-rate,      0.3 * rate,  0.1 * rate,  -0.2 * rate, -0.5 * rate,
                              0.4 * rate, 0.05 * rate, -0.7 * rate, -0.9 * rate};
   for (const double *G : {compression, uniaxial, shear, rotation, general}) {
     Particle a, b;
@@ -247,10 +248,12 @@ TEST(LimitedViscosity, SymmetricNonNegativeAndConservative)
     EXPECT_EQ(ab.pi, ba.pi);
     EXPECT_GE(ab.pi, 0.0);
     if (ab.pi > 0.0) acting++;
-    for (int k = 0; k < 3; k++) EXPECT_NEAR(ab.acc[k], -ba.acc[k], 1e-13 * std::fabs(ab.acc[k]) + 1e-300);
+    for (int k = 0; k < 3; k++)
+      EXPECT_NEAR(ab.acc[k], -ba.acc[k], 1e-13 * std::fabs(ab.acc[k]) + 1e-300);
     const double kinetic = ab.acc[0] * ab.dv[0] + ab.acc[1] * ab.dv[1] + ab.acc[2] * ab.dv[2];
     const double internal = ab.ework + ba.ework;
-    EXPECT_NEAR(kinetic + internal, 0.0, 1e-12 * (std::fabs(internal) + std::fabs(kinetic)) + 1e-300);
+    EXPECT_NEAR(kinetic + internal, 0.0,
+                1e-12 * (std::fabs(internal) + std::fabs(kinetic)) + 1e-300);
     // the viscous heat alone: 1/2 Pi (v_a - v_b).grad_a W for each side, never negative
     EXPECT_GE(ab.pi * ab.vdotg, 0.0);
   }
@@ -334,7 +337,8 @@ TEST(BalsaraViscosity, SymmetricNonNegativeAndConservative)
     EXPECT_GE(ab.pi, 0.0);
     const double kinetic = ab.acc[0] * ab.dv[0] + ab.acc[1] * ab.dv[1] + ab.acc[2] * ab.dv[2];
     const double internal = ab.ework + ba.ework;
-    EXPECT_NEAR(kinetic + internal, 0.0, 1e-12 * (std::fabs(internal) + std::fabs(kinetic)) + 1e-300);
+    EXPECT_NEAR(kinetic + internal, 0.0,
+                1e-12 * (std::fabs(internal) + std::fabs(kinetic)) + 1e-300);
   }
 }
 
@@ -376,10 +380,12 @@ TEST(LimitedViscosity, FullTermAtWalls)
   EXPECT_EQ(limited.wall().beta, 2.0);
   EXPECT_EQ(balsara.wall().alpha, 0.5);
   EXPECT_EQ(balsara.wall().beta, 1.5);
-  Particle a = particle(0, 0, 0, 0, 0, -100, 1e9, 0.0), b = particle(0, 0, -1e-3, 0, 0, 100, 1e9, 0.0);
+  Particle a = particle(0, 0, 0, 0, 0, -100, 1e9, 0.0),
+           b = particle(0, 0, -1e-3, 0, 0, 100, 1e9, 0.0);
   a.L[8] = b.L[8] = -1.0e5;    // the same slope on both sides: the model alone gives less
   EXPECT_LT(interact<0>(a, b, limited).pi, interact<0>(a, b, limited.wall()).pi);
-  EXPECT_EQ(interact<0>(a, b, limited.wall()).pi, interact<0>(a, b, MonaghanViscosity(1.0, 2.0, 0.01, H)).pi);
+  EXPECT_EQ(interact<0>(a, b, limited.wall()).pi,
+            interact<0>(a, b, MonaghanViscosity(1.0, 2.0, 0.01, H)).pi);
 }
 
 // tension yes: a pair that opens faster than the linear field of both sides gets the
@@ -438,15 +444,17 @@ TEST(PairInteraction, CorrectedGradientIsAntisymmetricAndConservative)
     return r;
   };
   const PairRates plain = interact<0>(a, b, visc), unit = run(a, b, I, I);
-  for (int k = 0; k < 3; k++) EXPECT_NEAR(unit.acc[k], plain.acc[k], 1e-12 * std::fabs(plain.acc[k]));
+  for (int k = 0; k < 3; k++)
+    EXPECT_NEAR(unit.acc[k], plain.acc[k], 1e-12 * std::fabs(plain.acc[k]));
   const PairRates ab = run(a, b, Ka, Kb), ba = run(b, a, Kb, Ka);
   for (int k = 0; k < 3; k++) EXPECT_NEAR(ab.acc[k], -ba.acc[k], 1e-13 * std::fabs(ab.acc[k]));
   // the stress power of one side: A : (v_other - v_self) x K grad_self W
   auto power = [](const Particle &p, const double *K, const PairRates &r) {
     double kg[3];
-    for (int k = 0; k < 3; k++) kg[k] = K[3 * k] * r.g[0] + K[3 * k + 1] * r.g[1] + K[3 * k + 2] * r.g[2];
-    const double A[3][3] = {{p.A[XX], p.A[XY], p.A[XZ]}, {p.A[XY], p.A[YY], p.A[YZ]},
-                            {p.A[XZ], p.A[YZ], p.A[ZZ]}};
+    for (int k = 0; k < 3; k++)
+      kg[k] = K[3 * k] * r.g[0] + K[3 * k + 1] * r.g[1] + K[3 * k + 2] * r.g[2];
+    const double A[3][3] = {
+        {p.A[XX], p.A[XY], p.A[XZ]}, {p.A[XY], p.A[YY], p.A[YZ]}, {p.A[XZ], p.A[YZ], p.A[ZZ]}};
     double sum = 0.0;
     for (int m = 0; m < 3; m++)
       for (int n = 0; n < 3; n++) sum += A[m][n] * (-r.dv[m]) * kg[n];

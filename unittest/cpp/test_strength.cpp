@@ -147,7 +147,9 @@ TEST(NoStrength, HydrodynamicHasNoDeviator)
   EXPECT_EQ(s[XX], 1.0e12);
 
   ParamList extra("strength none", {"shear", "1"});
-  EXPECT_NE(material_error([&] { make_strength("none", extra); }).find("'shear'"),
+  EXPECT_NE(material_error([&] {
+              make_strength("none", extra);
+            }).find("'shear'"),
             std::string::npos);
 }
 
@@ -176,24 +178,34 @@ TEST(StrengthFactory, StylesAndErrors)
 
   // unknown style
   ParamList p1("strength zerilli-armstrong", {"shear", "80e9"});
-  std::string msg = material_error([&] { make_strength("zerilli-armstrong", p1); });
+  std::string msg = material_error([&] {
+    make_strength("zerilli-armstrong", p1);
+  });
   EXPECT_NE(msg.find("unknown strength style 'zerilli-armstrong'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("elastic-perfectly-plastic"), std::string::npos) << msg;
 
   // missing yield
   ParamList p2("strength elastic-perfectly-plastic", {"shear", "80e9"});
-  msg = material_error([&] { make_strength("elastic-perfectly-plastic", p2); });
+  msg = material_error([&] {
+    make_strength("elastic-perfectly-plastic", p2);
+  });
   EXPECT_NE(msg.find("'yield'"), std::string::npos) << msg;
   // unknown key
   ParamList p3("strength elastic", {"shear", "80e9", "yield", "1e9"});
-  msg = material_error([&] { make_strength("elastic", p3); });
+  msg = material_error([&] {
+    make_strength("elastic", p3);
+  });
   EXPECT_NE(msg.find("unknown keyword 'yield'"), std::string::npos) << msg;
   // non-positive shear, negative yield
   ParamList p4("strength elastic", {"shear", "0"});
-  msg = material_error([&] { make_strength("elastic", p4); });
+  msg = material_error([&] {
+    make_strength("elastic", p4);
+  });
   EXPECT_NE(msg.find("shear must be positive"), std::string::npos) << msg;
   ParamList p5("strength elastic-perfectly-plastic", {"shear", "80e9", "yield", "-1"});
-  msg = material_error([&] { make_strength("elastic-perfectly-plastic", p5); });
+  msg = material_error([&] {
+    make_strength("elastic-perfectly-plastic", p5);
+  });
   EXPECT_NE(msg.find("yield must be non-negative"), std::string::npos) << msg;
 }
 
@@ -247,9 +259,9 @@ TEST(JohnsonCook, ReturnMapOntoCurrentFlowStress)
 // heat_fraction f scales the heat taken from the internal energy: T = T_room + f e/c_v
 TEST(JohnsonCook, HeatFractionClosedForm)
 {
-  const std::vector<std::string> armco = {"shear", "80e9", "A", "175e6", "B", "380e6", "n",
-                                          "0.32", "C", "0.06", "m", "0.55", "tmelt", "1811",
-                                          "cv", "449"};
+  const std::vector<std::string> armco = {"shear", "80e9", "A",  "175e6", "B", "380e6",
+                                          "n",     "0.32", "C",  "0.06",  "m", "0.55",
+                                          "tmelt", "1811", "cv", "449"};
   std::vector<std::string> tokens = armco;
   tokens.insert(tokens.end(), {"heat_fraction", "0.9"});
   ParamList p("strength johnson-cook", tokens);
@@ -276,20 +288,21 @@ TEST(JohnsonCook, HeatFractionClosedForm)
   tokens.insert(tokens.end(), {"heat_fraction", "1.0"});
   ParamList q("strength johnson-cook", tokens);
   cooler.energy = 1e5;
-  EXPECT_EQ(make_strength("johnson-cook", q)->flow_stress(cooler),
-            armco_jc()->flow_stress(cooler));
+  EXPECT_EQ(make_strength("johnson-cook", q)->flow_stress(cooler), armco_jc()->flow_stress(cooler));
 }
 
 TEST(JohnsonCook, HeatFractionErrors)
 {
-  const std::vector<std::string> armco = {"shear", "80e9", "A", "175e6", "B", "380e6", "n",
-                                          "0.32", "C", "0.06", "m", "0.55", "tmelt", "1811",
-                                          "cv", "449"};
+  const std::vector<std::string> armco = {"shear", "80e9", "A",  "175e6", "B", "380e6",
+                                          "n",     "0.32", "C",  "0.06",  "m", "0.55",
+                                          "tmelt", "1811", "cv", "449"};
   for (const char *bad : {"0", "-0.5", "1.1"}) {
     std::vector<std::string> tokens = armco;
     tokens.insert(tokens.end(), {"heat_fraction", bad});
     ParamList p("strength johnson-cook", tokens);
-    const std::string msg = material_error([&] { make_strength("johnson-cook", p); });
+    const std::string msg = material_error([&] {
+      make_strength("johnson-cook", p);
+    });
     EXPECT_NE(msg.find("strength johnson-cook heat_fraction must be in (0,1], got"),
               std::string::npos)
         << msg;
@@ -298,11 +311,16 @@ TEST(JohnsonCook, HeatFractionErrors)
 
 TEST(JohnsonCook, ParameterErrors)
 {
-  ParamList p("strength johnson-cook", {"shear", "80e9", "A", "175e6", "B", "380e6", "n", "0.32",
-                                        "C", "0.06", "m", "0.55", "tmelt", "200", "cv", "449"});
-  std::string msg = material_error([&] { make_strength("johnson-cook", p); });
+  ParamList p("strength johnson-cook",
+              {"shear", "80e9", "A", "175e6", "B", "380e6", "n", "0.32", "C", "0.06", "m", "0.55",
+               "tmelt", "200", "cv", "449"});
+  std::string msg = material_error([&] {
+    make_strength("johnson-cook", p);
+  });
   EXPECT_NE(msg.find("tmelt must be above troom"), std::string::npos) << msg;
   ParamList q("strength johnson-cook", {"shear", "80e9", "A", "175e6"});
-  msg = material_error([&] { make_strength("johnson-cook", q); });
+  msg = material_error([&] {
+    make_strength("johnson-cook", q);
+  });
   EXPECT_NE(msg.find("missing required keyword 'B'"), std::string::npos) << msg;
 }

@@ -176,8 +176,7 @@ TEST(Jaumann, RigidRotationQuarterTurnRK4)
   double S[3][3];
   to_matrix(s, S);
   for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++)
-      EXPECT_NEAR(S[a][b], ref[a][b], 1.0e-6 * scale) << a << b;
+    for (int b = 0; b < 3; b++) EXPECT_NEAR(S[a][b], ref[a][b], 1.0e-6 * scale) << a << b;
   // a quarter turn about z swaps xx and yy and flips xy: closed form of R S0 R^T
   EXPECT_NEAR(s[XX], s0[YY], 1.0e-6 * scale);
   EXPECT_NEAR(s[YY], s0[XX], 1.0e-6 * scale);
