@@ -78,8 +78,8 @@ def test_taylor_impact_keeps_its_energy_on_a_contact_wall(tmp_path):
     with open(os.path.join(EXAMPLE, "in.taylor3d")) as f:
         script = tmp_path / "in.taylor3d"
         script.write_text(f.read())
-    out = run_lmp(str(script), variables={"refine": 0.5, "dumpfile": tmp_path / "d"},
-                  cwd=EXAMPLE)
+    out = run_lmp(str(script), {"refine": 0.5, "dumpfile": tmp_path / "d"},
+                  workdir=EXAMPLE).output
     line = next(line for line in out.splitlines() if line.startswith("TAYLOR "))
     words = line.split()[1:]
     values = {key: float(value) for key, value in zip(words[::2], words[1::2])}
