@@ -8,7 +8,10 @@ the neighbour list and reduce per-thread sums, which re-orders floating-point su
 bound is 1e-12 relative after the short runs here, where the re-ordered round-off of
 1e-16 per evaluation has not grown beyond it."""
 
+import json
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -71,21 +74,28 @@ def max_relative_difference(a, b):
 
 
 def run_counted(tmp_path, name, pair_options, fix_options="", package=""):
-    """The scene in this process; returns the snapshot and which loop evaluated the real
-    pairs: (vector evaluations, scalar evaluations, threads of the last vector one), from
-    the pair style's extract counters."""
-    import sphexlo
-
+    """The scene in a Python child process; returns the snapshot and which loop evaluated
+    the real pairs: (vector evaluations, scalar evaluations, threads of the last vector
+    one), from the pair style's extract counters. A child process, not this one: a LAMMPS
+    started in the test process would initialise MPI there (as a singleton), and the
+    mpirun of a later test would inherit that MPI's environment (seen with Open MPI)."""
     script = tmp_path / f"in.{name}"
     script.write_text(scene_text(pair_options, fix_options, package))
     out = tmp_path / f"{name}.dump"
-    lmp = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "out", str(out)])
-    try:
-        lmp.file(str(script))
-        loops = (lmp.extract_pair("sph/exlo:vector_loops"), lmp.extract_pair("sph/exlo:scalar_loops"),
-                 lmp.extract_pair("sph/exlo:loop_threads"))
-    finally:
-        lmp.close()
+    code = f"""
+import json
+import sphexlo
+lmp = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "out", {str(out)!r}])
+lmp.file({str(script)!r})
+loops = [lmp.extract_pair(key) for key in
+         ("sph/exlo:vector_loops", "sph/exlo:scalar_loops", "sph/exlo:loop_threads")]
+lmp.close()
+print("LOOPS", json.dumps(loops))
+"""
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    line = next(l for l in proc.stdout.splitlines() if l.startswith("LOOPS "))
+    loops = tuple(json.loads(line[len("LOOPS "):]))
     return by_site(read_dump(out, packed=False)), loops
 
 
