@@ -4,7 +4,7 @@
 
 The fix advances x and v as velocity Verlet, and rho, e and S with the predictor-corrector
 q* = q + dt dq, q = q0 + dt/2 (dq + dq*), the rates of the last evaluation kept as state
-(sph_exlo fix_sph_exlo.cpp). For the elastic wave v' = -k s, s' = k v (velocity and stress
+(src/SPH-EXLO/fix_sph_exlo.cpp). For the elastic wave v' = -k s, s' = k v (velocity and stress
 of one Fourier mode, k = omega) that is one evaluation per step with the stored rates
 (a, ds): the amplification matrix below. Its spectral radius minus one is the growth of
 the mode's amplitude per step at omega dt = z; it is positive for every z > 0 and of order

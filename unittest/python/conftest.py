@@ -47,3 +47,18 @@ def mpirun_command():
 def mpirun_executable():
     exe = os.path.join(os.path.dirname(sys.executable), "mpirun")
     return exe if os.path.exists(exe) else shutil.which("mpirun")
+
+
+def load_bench(name):
+    """The module of the bench script bench/NAME.py (which imports its neighbours in bench/
+    by plain name, so bench/ is on sys.path while it loads)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, os.path.join(REPO, "bench", f"{name}.py"))
+    module = importlib.util.module_from_spec(spec)
+    sys.path.insert(0, os.path.join(REPO, "bench"))
+    try:
+        spec.loader.exec_module(module)
+    finally:
+        sys.path.pop(0)
+    return module

@@ -2,18 +2,14 @@
 and arguments, and turns metrics into the comparison table (fake numbers here, so the
 whole file runs in well under a second)."""
 
-import importlib.util
 import json
 import os
 
 import pytest
 
-from conftest import REPO
+from conftest import REPO, load_bench
 
-_spec = importlib.util.spec_from_file_location("validation_ladder",
-                                               os.path.join(REPO, "bench", "validation_ladder.py"))
-ladder = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(ladder)
+ladder = load_bench("validation_ladder")
 Scheme = ladder.Scheme
 
 
@@ -152,23 +148,11 @@ def test_report_files(tmp_path):
     assert data["rows"][0]["case"] == "taylor-3d" and data["rows"][0]["values"]["b"] == "23.30"
 
 
-def _load(name):
-    spec = importlib.util.spec_from_file_location(name, os.path.join(REPO, "bench", f"{name}.py"))
-    module = importlib.util.module_from_spec(spec)
-    import sys
-    sys.path.insert(0, os.path.join(REPO, "bench"))
-    try:
-        spec.loader.exec_module(module)
-    finally:
-        sys.path.pop(0)
-    return module
-
-
 def test_time_to_accuracy():
     """The cheapest run with the length in the band and the footprint within 2 % of the
     finest run of its own code; the finest run itself does not count."""
     from fractions import Fraction
-    sa = _load("speed_accuracy")
+    sa = load_bench("speed_accuracy")
     rows = [
         {"code": "sphexlo", "refine": Fraction(1), "length_mm": 23.90, "footprint_mm": 18.0, "cpu_s": 3.0},
         {"code": "sphexlo", "refine": Fraction(2), "length_mm": 23.58, "footprint_mm": 19.29, "cpu_s": 52.0},
@@ -192,7 +176,7 @@ def test_time_to_accuracy():
 
 
 def test_throughput_table():
-    tp = _load("throughput")
+    tp = load_bench("throughput")
     runs = [{"label": "smd/ulsph", "refine": "2", "atoms": 200, "rate": 1.0e5, "pair_s": 2.0, "peak_mb": 10, "load": 0.5},
             {"label": "sph/exlo scalar", "refine": "2", "atoms": 100, "rate": 1.5e5, "pair_s": 1.0, "peak_mb": 9, "load": 0.5},
             {"label": "sph/exlo vector", "refine": "2", "atoms": 100, "rate": 3.0e5, "pair_s": 0.5, "peak_mb": 9, "load": 0.5},

@@ -29,7 +29,7 @@ import re
 import pytest
 
 from conftest import REPO
-from sphexlo.launch import run_lmp
+from sphexlo.launch import print_values, run_lmp
 
 EXAMPLE = os.path.join(REPO, "examples", "taylor-3d")
 
@@ -49,9 +49,7 @@ def taylor_never_pulling(tmp_path, speed, refine):
     script.write_text(text)
     out = run_lmp(str(script), {"speed": speed, "refine": refine,
                                 "dumpfile": tmp_path / "dump.taylor3d"}, workdir=EXAMPLE).output
-    line = next(line for line in out.splitlines() if line.startswith("TAYLOR "))
-    words = line.split()[1:]
-    return {key: float(value) for key, value in zip(words[::2], words[1::2])}
+    return print_values(out, "TAYLOR")
 
 
 @pytest.mark.parametrize("speed, refine", [
@@ -75,13 +73,8 @@ def test_taylor_bar_on_a_contact_wall_keeps_its_energy_and_is_never_pulled(tmp_p
 def test_taylor_impact_keeps_its_energy_on_a_contact_wall(tmp_path):
     """The impact at 221 m/s (refine 0.5) without the load guard: energy balance within
     0.5 % (measured +0.05 %) and no particle put back."""
-    with open(os.path.join(EXAMPLE, "in.taylor3d")) as f:
-        script = tmp_path / "in.taylor3d"
-        script.write_text(f.read())
-    out = run_lmp(str(script), {"refine": 0.5, "dumpfile": tmp_path / "d"},
+    out = run_lmp(os.path.join(EXAMPLE, "in.taylor3d"), {"refine": 0.5, "dumpfile": tmp_path / "d"},
                   workdir=EXAMPLE).output
-    line = next(line for line in out.splitlines() if line.startswith("TAYLOR "))
-    words = line.split()[1:]
-    values = {key: float(value) for key, value in zip(words[::2], words[1::2])}
+    values = print_values(out, "TAYLOR")
     assert abs(values["balance"]) < 0.005
     assert values["reflected"] == 0

@@ -6,17 +6,13 @@ benchmark and the test run the same set-up): 2-D, periodic in y, equal particle 
 with the density ratio 8 as a spacing ratio, density by summation, units lj, t = 0.2.
 """
 
-import importlib.util
-import os
 
 import numpy as np
 import pytest
 
-from conftest import REPO
+from conftest import load_bench
 
-_spec = importlib.util.spec_from_file_location("bench_shock_tube", os.path.join(REPO, "bench", "shock_tube.py"))
-st = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(st)
+st = load_bench("shock_tube")
 riemann = st.riemann()
 
 SOD_LEFT, SOD_RIGHT = (1.0, 0.0, 1.0), (0.125, 0.0, 0.1)

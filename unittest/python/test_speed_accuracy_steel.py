@@ -7,29 +7,15 @@ examples/taylor-steel/in.taylor-steel-3d.machdyn at across 2 (2 x 240 particles)
 with the lammps wheel and prints the TAYLOR keys the benchmark reads, not the physics.
 """
 
-import importlib.util
 import os
-import sys
 
 import pytest
 
-from conftest import REPO
+from conftest import REPO, load_bench
 from sphexlo.launch import run_lmp
 
 
-def _load():
-    path = os.path.join(REPO, "bench", "speed_accuracy_steel.py")
-    spec = importlib.util.spec_from_file_location("speed_accuracy_steel", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.path.insert(0, os.path.join(REPO, "bench"))
-    try:
-        spec.loader.exec_module(module)
-    finally:
-        sys.path.pop(0)
-    return module
-
-
-sa = _load()
+sa = load_bench("speed_accuracy_steel")
 
 
 def row(case, across, cpu, length, diameter, geometry="3d", length0=32.4):
