@@ -240,6 +240,11 @@ void FixSPHExlo::init()
                    mat.eos->uses_energy() ? mat.eos->style() : mat.strength->style());
     }
   guards->init(groupbit, energy_on != 0);
+  step_members.clear();
+  for (auto *ifix : modify->get_fix_by_style("^wall/sph/exlo$")) {
+    auto *member = static_cast<StepMember *>(ifix->extract("sph/exlo:step_member", dim));
+    if (member) step_members.push_back(member);
+  }
   find_state_properties();
   if (!masses_checked) {
     // atoms that already have a state before the first set-up of this fix came from a
@@ -385,16 +390,22 @@ void FixSPHExlo::setup(int /*vflag*/)
   // stored rates (continued run, restart) are kept so the trajectory does not change
   capture_rates(1);
 
+  output_sums_step = -1;
+  // the set-up is not a step: its reductions are not counted against the one per step
+  double signal = 0.0;
   if (cfl > 0.0 && !dt_initialized) {
-    tagint tag_limit;
-    double c_limit, v_limit;
-    const double dt = stable_dt(cfl, tag_limit, c_limit, v_limit);
+    int ilimit = -1;
+    const double local = local_signal(ilimit);
+    MPI_Allreduce(&local, &signal, 1, MPI_DOUBLE, MPI_MAX, world);
+    const double dt = step_of_signal(cfl, signal);
     if (dtmin == 0.0) dtmin = dtmin_fraction * dt;
-    if (dt < dtmin)
+    if (dt < dtmin) {
+      const LimitingAtom limit = limiting_atom();
       error->all(FLERR,
                  "fix sph/exlo: stable time step {:.6g} at the start is already below dtmin "
                  "{:.6g}; limited by atom {} (longitudinal sound speed {:.6g}, speed {:.6g})",
-                 dt, dtmin, tag_limit, c_limit, v_limit);
+                 dt, dtmin, limit.tag, limit.c_long, limit.speed);
+    }
     dt_initialized = 1;
     apply_dt(dtmax > 0.0 ? std::fmin(dt, dtmax) : dt);
     utils::logmesg(lmp, "fix sph/exlo: adaptive time step, cfl {} initial dt {:.6g} dtmin {:.6g}\n",
@@ -402,10 +413,12 @@ void FixSPHExlo::setup(int /*vflag*/)
   }
   guards->start_run(energy_terms(), energy_floor());
   if (cfl == 0.0) {
-    tagint tag_limit;
-    double c_limit, v_limit;
-    const double stable = stable_dt(1.0, tag_limit, c_limit, v_limit);
-    guards->check_time_step(update->dt, stable, tag_limit);
+    int ilimit = -1;
+    const double local = local_signal(ilimit);
+    MPI_Allreduce(&local, &signal, 1, MPI_DOUBLE, MPI_MAX, world);
+    guards->check_time_step(update->dt, step_of_signal(1.0, signal), [this]() {
+      return limiting_atom().tag;
+    });
   }
   if (group->count(igroup) == 0 && atom->natoms > 0)
     error->all(FLERR,
@@ -455,10 +468,6 @@ void FixSPHExlo::check_moved_atoms()
 
 void FixSPHExlo::initial_integrate(int /*vflag*/)
 {
-  // the energy balance of the step just completed (its wall work is in now)
-  if (guards->energy_due(update->ntimestep - 1))
-    guards->check_energy(energy_terms(), update->ntimestep - 1);
-
   double **x = atom->x;
   double **v = atom->v;
   const int *mask = atom->mask;
@@ -599,25 +608,50 @@ void FixSPHExlo::check_state(int i, const char *where)
 
 void FixSPHExlo::end_of_step()
 {
-  // the heat of contact friction of this step's force evaluation, before dt changes
-  if (forward_acceleration) {
-    double total = 0.0;
-    MPI_Allreduce(&rates->contact_heat, &total, 1, MPI_DOUBLE, MPI_SUM, world);
-    contact_heat += total * update->dt;
+  // the walls' end of step (put-back of particles that crossed, work of this step's dt)
+  // first, so that their values travel in this step's reduction
+  for (auto *member : step_members) member->end_step_local();
+  // this rank's heat of contact friction of this step's force evaluation, before dt
+  // changes; it is summed over the ranks only for output
+  if (forward_acceleration) contact_heat += rates->contact_heat * update->dt;
+  output_sums_step = -1;
+
+  // the one global reduction of the step: the largest signal speed, the walls' counts
+  // and, on the steps the watchdog checks, the energy terms
+  const bigint step = update->ntimestep;
+  StepReduction reduction;
+  int ilimit = -1;
+  const int signal_slot = reduction.add_max(local_signal(ilimit));
+  for (auto *member : step_members) member->add_step_values(reduction);
+  const bool energy_step = guards->energy_due(step);
+  int energy_slot = -1;
+  if (energy_step) {
+    double local[3];
+    local_energies(local);
+    energy_slot = reduction.add_sum(local[0]);
+    reduction.add_sum(local[1]);
+    reduction.add_sum(local[2]);
+    reduction.add_sum(local_wall_work());
   }
-  tagint tag_limit;
-  double c_limit, v_limit;
+  reduction.reduce(world);
+  for (auto *member : step_members) member->take_step_values(reduction);
+  if (energy_step) guards->check_energy(energy_terms(reduction, energy_slot), step);
+
+  const double signal = reduction.max(signal_slot);
   if (cfl == 0.0) {
-    const double stable = stable_dt(1.0, tag_limit, c_limit, v_limit);
-    guards->check_time_step(update->dt, stable, tag_limit);
+    guards->check_time_step(update->dt, step_of_signal(1.0, signal), [this]() {
+      return limiting_atom().tag;
+    });
     return;
   }
-  double dt = stable_dt(cfl, tag_limit, c_limit, v_limit);
-  if (dt < dtmin)
+  double dt = step_of_signal(cfl, signal);
+  if (dt < dtmin) {
+    const LimitingAtom limit = limiting_atom();
     error->all(FLERR,
                "fix sph/exlo: stable time step {:.6g} fell below dtmin {:.6g} at step {}; limited "
                "by atom {} (longitudinal sound speed {:.6g}, speed {:.6g})",
-               dt, dtmin, update->ntimestep, tag_limit, c_limit, v_limit);
+               dt, dtmin, step, limit.tag, limit.c_long, limit.speed);
+  }
   if (dtmax > 0.0) dt = std::fmin(dt, dtmax);
   apply_dt(dt);
 }
@@ -627,50 +661,61 @@ void FixSPHExlo::end_of_step()
    the last force evaluation and the current density and velocity
 ------------------------------------------------------------------------- */
 
-double FixSPHExlo::stable_dt(double courant, tagint &tag_limit, double &c_limit, double &v_limit)
+double FixSPHExlo::longitudinal_speed_of(int i) const
+{
+  return longitudinal_speed(rates->sound_speed[i],
+                            material(atom->type[i]).strength->shear_modulus(),
+                            state[i][State::RHO]);
+}
+
+double FixSPHExlo::local_signal(int &ilimit) const
 {
   double **v = atom->v;
-  const int *type = atom->type;
-  const double *cs = rates->sound_speed;
   const double *viscous = rates->viscous_signal;
   const double *contact_omega = rates->contact_frequency;    // nullptr without contact
-  auto c_long = [&](int i) {
-    return longitudinal_speed(cs[i], material(type[i]).strength->shear_modulus(),
-                              state[i][State::RHO]);
-  };
-  auto speed = [&](int i) {
-    return std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-  };
-
-  struct {
-    double value;
-    int rank;
-  } local{0.0, comm->me}, global{0.0, 0};
-  int ilimit = -1;
+  double largest = 0.0;
+  ilimit = -1;
   for (int i = 0; i < atom->nlocal; i++) {
+    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     const double h_omega = contact_omega ? h * contact_omega[i] : 0.0;
-    const double signal = signal_speed(c_long(i), speed(i), viscous[i], h_omega);
-    if (signal > local.value) {
-      local.value = signal;
+    const double signal = signal_speed(longitudinal_speed_of(i), speed, viscous[i], h_omega);
+    if (signal > largest) {
+      largest = signal;
       ilimit = i;
     }
   }
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  return largest;
+}
 
+double FixSPHExlo::step_of_signal(double courant, double signal) const
+{
+  if (!(signal > 0.0))
+    error->all(FLERR, "fix sph/exlo: no signal speed to set the time step from (no atoms?)");
+  return courant * h / signal;
+}
+
+FixSPHExlo::LimitingAtom FixSPHExlo::limiting_atom()
+{
+  int ilimit = -1;
+  struct {
+    double value;
+    int rank;
+  } local{local_signal(ilimit), comm->me}, global{0.0, 0};
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   double info[3] = {0.0, 0.0, 0.0};
   if (comm->me == global.rank && ilimit >= 0) {
+    double **v = atom->v;
     info[0] = atom->tag[ilimit];
-    info[1] = c_long(ilimit);
-    info[2] = speed(ilimit);
+    info[1] = longitudinal_speed_of(ilimit);
+    info[2] = std::sqrt(v[ilimit][0] * v[ilimit][0] + v[ilimit][1] * v[ilimit][1] +
+                        v[ilimit][2] * v[ilimit][2]);
   }
   MPI_Bcast(info, 3, MPI_DOUBLE, global.rank, world);
-  tag_limit = static_cast<tagint>(info[0]);
-  c_limit = info[1];
-  v_limit = info[2];
-
-  if (!(global.value > 0.0))
-    error->all(FLERR, "fix sph/exlo: no signal speed to set the time step from (no atoms?)");
-  return courant * h / global.value;
+  LimitingAtom limit;
+  limit.tag = static_cast<tagint>(info[0]);
+  limit.c_long = info[1];
+  limit.speed = info[2];
+  return limit;
 }
 
 /* ----------------------------------------------------------------------
@@ -697,16 +742,50 @@ void FixSPHExlo::reset_dt() {}
 
 SPHExloGuards::EnergyTerms FixSPHExlo::energy_terms()
 {
+  double local[4], global[4];
+  local_energies(local);
+  local[3] = local_wall_work();
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
   SPHExloGuards::EnergyTerms terms;
-  terms.kinetic = compute_vector(0);
-  terms.internal = compute_vector(1);
-  terms.contact = compute_vector(4);
-  int dim = 0;
-  for (auto *ifix : modify->get_fix_by_style("^wall/sph/exlo$")) {
-    const auto *work = static_cast<double *>(ifix->extract("sph/exlo:work", dim));
-    if (work) terms.wall_work += *work;
-  }
+  terms.kinetic = global[0];
+  terms.internal = global[1];
+  terms.contact = global[2];
+  terms.wall_work = global[3];
   return terms;
+}
+
+SPHExloGuards::EnergyTerms FixSPHExlo::energy_terms(const StepReduction &reduction, int first)
+{
+  SPHExloGuards::EnergyTerms terms;
+  terms.kinetic = reduction.sum(first);
+  terms.internal = reduction.sum(first + 1);
+  terms.contact = reduction.sum(first + 2);
+  terms.wall_work = reduction.sum(first + 3);
+  return terms;
+}
+
+double FixSPHExlo::local_wall_work() const
+{
+  double work = 0.0;
+  for (const auto *member : step_members) work += member->local_work();
+  return work;
+}
+
+void FixSPHExlo::local_energies(double local[3]) const
+{
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const double *mass = atom->mass;
+  const double *rmass = atom->rmass;
+  local[0] = local[1] = 0.0;
+  local[2] = rates ? rates->contact_energy : 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = rmass ? rmass[i] : mass[type[i]];
+    local[0] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    local[1] += m * state[i][State::ENERGY];
+  }
 }
 
 // 1e-6 of sum m c_L^2 / 2, c_L the longitudinal sound speed at the state: an energy far
@@ -737,24 +816,20 @@ double FixSPHExlo::energy_floor()
 double FixSPHExlo::compute_vector(int n)
 {
   if (n == 3) return update->dt;
-  if (n == 5) return contact_heat;
-  double **v = atom->v;
-  const int *mask = atom->mask;
-  const int *type = atom->type;
-  const double *mass = atom->mass;
-  const double *rmass = atom->rmass;
-  double local[3] = {0.0, 0.0, rates ? rates->contact_energy : 0.0}, global[3];
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double m = rmass ? rmass[i] : mass[type[i]];
-    local[0] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    local[1] += m * state[i][State::ENERGY];
+  // one reduction for all the sums of an output step (thermo asks for them one by one);
+  // between runs they are reduced at every call, since a command may change them
+  if (output_sums_step != update->ntimestep || update->whichflag == 0) {
+    double local[4];
+    local_energies(local);
+    local[3] = contact_heat;
+    MPI_Allreduce(local, output_sums, 4, MPI_DOUBLE, MPI_SUM, world);
+    output_sums_step = update->whichflag == 0 ? -1 : update->ntimestep;
   }
-  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, world);
-  if (n == 0) return global[0];
-  if (n == 1) return global[1];
-  if (n == 4) return global[2];
-  return global[0] + global[1] + global[2];    // + 0.0 exactly without contact
+  if (n == 0) return output_sums[0];
+  if (n == 1) return output_sums[1];
+  if (n == 4) return output_sums[2];
+  if (n == 5) return output_sums[3];
+  return output_sums[0] + output_sums[1] + output_sums[2];    // + 0.0 exactly without contact
 }
 
 /* ---------------------------------------------------------------------- */
@@ -832,7 +907,10 @@ int FixSPHExlo::maxsize_restart()
 // mass check (SPHExloGuards::pack_mass_reference), absent in older files.
 void FixSPHExlo::write_restart(FILE *fp)
 {
-  std::vector<double> list{0.0, static_cast<double>(dt_initialized), dtmin, cfl, contact_heat};
+  // every rank is here (Modify::write_restart): the heat is summed over them
+  double heat = 0.0;
+  MPI_Allreduce(&contact_heat, &heat, 1, MPI_DOUBLE, MPI_SUM, world);
+  std::vector<double> list{0.0, static_cast<double>(dt_initialized), dtmin, cfl, heat};
   const std::vector<double> masses = guards->pack_mass_reference();
   list.insert(list.end(), masses.begin(), masses.end());
   list[0] = -static_cast<double>(list.size() - 1);
@@ -849,7 +927,8 @@ void FixSPHExlo::restart(char *buf)
   const bool counted = list[0] < 0.0;
   const int n = counted ? static_cast<int>(-list[0]) : 3;
   if (counted) list++;
-  contact_heat = counted ? list[3] : 0.0;
+  // every rank reads the record; the heat counts once, on rank 0
+  contact_heat = (counted && comm->me == 0) ? list[3] : 0.0;
   // a restarted run keeps the automatic floor of the original run; an explicit
   // dtmin on the new fix command wins
   if (dtmin == 0.0) dtmin = list[1];

@@ -111,7 +111,8 @@ FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
 int FixWallSPHExlo::setmask()
 {
   // without friction nothing is done between the force evaluation and the corrector
-  return END_OF_STEP | (friction > 0.0 ? POST_FORCE : 0);
+  // (its end of step is run by fix sph/exlo, which pair sph/exlo requires: StepMember)
+  return friction > 0.0 ? POST_FORCE : 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -167,6 +168,7 @@ void FixWallSPHExlo::check_force_order()
 
 void FixWallSPHExlo::setup(int /*vflag*/)
 {
+  output_sums_step = -1;
   // an atom behind a wall before the run is an input error
   check_crossing(false);
   if (update->ntimestep == 0) check_placement();
@@ -297,9 +299,7 @@ void FixWallSPHExlo::post_force(int /*vflag*/)
       heat += q * dt;
     }
   }
-  double total = 0.0;
-  MPI_Allreduce(&heat, &total, 1, MPI_DOUBLE, MPI_SUM, world);
-  friction_heat += total;
+  friction_heat += heat;    // this rank's share, summed for output
 }
 
 int FixWallSPHExlo::pack_reverse_comm(int n, int first, double *buf)
@@ -319,29 +319,48 @@ void FixWallSPHExlo::unpack_reverse_comm(int n, int *list, double *buf)
 
 /* ---------------------------------------------------------------------- */
 
-void FixWallSPHExlo::end_of_step()
+void FixWallSPHExlo::end_step_local()
 {
+  // the work of this step's load, with this step's dt (fix sph/exlo changes it after)
   if (velocity != 0.0) {
-    double local = 0.0, global = 0.0;
-    for (const auto &w : walls) local += w.force[w.axis];
-    MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, world);
-    work += global * velocity * update->dt;
+    double load = 0.0;
+    for (const auto &w : walls) load += w.force[w.axis];
+    work += load * velocity * update->dt;
   }
-  check_crossing(!bonded);
+  output_sums_step = -1;
+  reflected_now = check_crossing(!bonded);
+}
+
+void FixWallSPHExlo::add_step_values(StepReduction &reduction)
+{
+  reflected_slot = reduction.add_sum(static_cast<double>(reflected_now));
+}
+
+void FixWallSPHExlo::take_step_values(const StepReduction &reduction)
+{
+  const auto global = static_cast<bigint>(reduction.sum(reflected_slot));
+  if (global > 0) {
+    if (reflected == 0 && comm->me == 0)
+      error->warning(FLERR,
+                     "fix wall/sph/exlo: {} particle(s) crossed a contact wall at step {} and "
+                     "were reflected (first on rank 0: atom {}); the count is f_{}[{}]",
+                     global, update->ntimestep, reflected_first, id, walls.size() + 2);
+    reflected += global;
+  }
+  reflected_now = 0;
 }
 
 /* ----------------------------------------------------------------------
    a particle behind a wall means the wall failed: stop with its id
 ------------------------------------------------------------------------- */
 
-void FixWallSPHExlo::check_crossing(bool reflect)
+int FixWallSPHExlo::check_crossing(bool reflect)
 {
   double **x = atom->x;
   double **v = atom->v;
   const int *mask = atom->mask;
   const double shift = velocity * (current_time() - start_time);
   int local = 0;
-  tagint first = 0;
   for (std::size_t n = 0; n < walls.size(); n++) {
     const Wall &w = walls[n];
     const double plane = w.origin + shift;
@@ -358,20 +377,12 @@ void FixWallSPHExlo::check_crossing(bool reflect)
       // back as by a hard reflection, and counted
       x[i][w.axis] = 2.0 * plane - x[i][w.axis];
       v[i][w.axis] = 2.0 * velocity - v[i][w.axis];
-      if (local == 0) first = atom->tag[i];
+      if (local == 0) reflected_first = atom->tag[i];
       local++;
     }
   }
-  int global = 0;
-  MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_SUM, world);
-  if (global > 0) {
-    if (reflected == 0 && comm->me == 0)
-      error->warning(FLERR,
-                     "fix wall/sph/exlo: {} particle(s) crossed a contact wall at step {} and "
-                     "were reflected (first on rank 0: atom {}); the count is f_{}[{}]",
-                     global, update->ntimestep, first, id, walls.size() + 2);
-    reflected += global;
-  }
+  // this rank's count: fix sph/exlo sums it in the step's reduction (take_step_values)
+  return local;
 }
 
 /* ----------------------------------------------------------------------
@@ -382,13 +393,22 @@ void FixWallSPHExlo::check_crossing(bool reflect)
 
 double FixWallSPHExlo::compute_vector(int n)
 {
-  if (n == static_cast<int>(walls.size())) return work;
-  if (n == static_cast<int>(walls.size()) + 1) return static_cast<double>(reflected);
-  if (n == static_cast<int>(walls.size()) + 2) return friction_heat;
-  const Wall &w = walls[n];
-  double local = w.force[w.axis], global = 0.0;
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, world);
-  return -w.side * global;
+  const int nwalls = static_cast<int>(walls.size());
+  if (n == nwalls + 1) return static_cast<double>(reflected);
+  // one reduction for all the sums of an output step (thermo asks for them one by one);
+  // between runs they are reduced at every call, since a command may change them
+  if (output_sums_step != update->ntimestep || update->whichflag == 0) {
+    std::vector<double> local;
+    for (const auto &w : walls) local.push_back(w.force[w.axis]);
+    local.push_back(work);
+    local.push_back(friction_heat);
+    output_sums.assign(local.size(), 0.0);
+    MPI_Allreduce(local.data(), output_sums.data(), local.size(), MPI_DOUBLE, MPI_SUM, world);
+    output_sums_step = update->whichflag == 0 ? -1 : update->ntimestep;
+  }
+  if (n == nwalls) return output_sums[nwalls];
+  if (n == nwalls + 2) return output_sums[nwalls + 1];
+  return -walls[n].side * output_sums[n];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -398,7 +418,10 @@ double FixWallSPHExlo::compute_vector(int n)
 // a simulation time, is never negative.
 void FixWallSPHExlo::write_restart(FILE *fp)
 {
-  double list[5] = {-4.0, start_time, work, static_cast<double>(reflected), friction_heat};
+  // every rank is here (Modify::write_restart): the shares are summed over them
+  double local[2] = {work, friction_heat}, global[2] = {0.0, 0.0};
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  double list[5] = {-4.0, start_time, global[0], static_cast<double>(reflected), global[1]};
   if (comm->me == 0) {
     int size = 5 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
@@ -412,9 +435,11 @@ void FixWallSPHExlo::restart(char *buf)
   const bool counted = list[0] < 0.0;
   if (counted) list++;
   start_time = list[0];
-  work = list[1];
+  // every rank reads the record; the totals count once, on rank 0
+  const bool first_rank = comm->me == 0;
+  work = first_rank ? list[1] : 0.0;
   reflected = static_cast<bigint>(list[2]);
-  friction_heat = counted ? list[3] : 0.0;
+  friction_heat = (counted && first_rank) ? list[3] : 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -425,8 +450,8 @@ void *FixWallSPHExlo::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "sph/exlo:mirror_planes") == 0) return static_cast<MirrorSource *>(this);
-  // the work done by the material on the walls, for the energy watchdog of fix sph/exlo
-  if (strcmp(name, "sph/exlo:work") == 0) return &work;
+  // the end of step that fix sph/exlo runs inside its own, with the work on the walls
+  if (strcmp(name, "sph/exlo:step_member") == 0) return static_cast<StepMember *>(this);
   // slip no feeds energy into the material (doc page): the watchdog cannot balance it
   if (strcmp(name, "sph/exlo:energy_consistent") == 0) {
     energy_consistent = noslip ? 0 : 1;

@@ -195,15 +195,13 @@ void PairSPHExloRZ::compute(int eflag, int vflag)
   // fix property/atom rmass without "ghost yes" leaves the ghosts' masses at zero
   const double *rmass = atom->rmass;
   const int nall = atom->nlocal + atom->nghost;
-  int bad = 0;
+  // (checked by each rank on its own ghosts: no collective at every evaluation)
   for (int i = atom->nlocal; i < nall; i++)
-    if (!(rmass[i] > 0.0)) bad = 1;
-  int any_bad = 0;
-  MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, world);
-  if (any_bad)
-    error->all(FLERR,
-               "pair_style sph/exlo/rz: ghost atoms have no mass; with fix property/atom rmass "
-               "add 'ghost yes'");
+    if (!(rmass[i] > 0.0))
+      error->one(FLERR,
+                 "pair_style sph/exlo/rz: ghost atoms have no mass; with fix property/atom "
+                 "rmass add 'ghost yes' (ghost of atom {})",
+                 atom->tag[i]);
 
   if (update->setupflag) check_positions();
   prepare_atoms();

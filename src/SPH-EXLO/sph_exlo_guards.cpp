@@ -410,11 +410,15 @@ void SPHExloGuards::set_stable_courant(double courant, const std::string &viscos
   viscosity_name = viscosity;
 }
 
-void SPHExloGuards::check_time_step(double dt, double unit_courant_step, tagint tag)
+void SPHExloGuards::check_time_step(double dt, double unit_courant_step,
+                                    const std::function<tagint()> &limiting_atom)
 {
   const double courant = dt / unit_courant_step;
   const double limit = cfl_limit > 0.0 ? cfl_limit : stable_courant;
-  if (!(courant > limit)) return;
+  // the condition is the same on every rank (dt and the step are global), so the
+  // collective that names the atom is made by all or none, and only for a message
+  if (!(courant > limit) || (cfl_warn_only && cfl_warned)) return;
+  const tagint tag = limiting_atom();
   const std::string which = cfl_limit > 0.0
       ? fmt::format("cfl_limit {}", cfl_limit)
       : fmt::format("{}, the Courant number stable with the viscosity {}", stable_courant,

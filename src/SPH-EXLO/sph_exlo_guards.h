@@ -9,6 +9,7 @@
 
 #include "sph_exlo_interface.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -53,11 +54,12 @@ class SPHExloGuards : protected Pointers {
   // style (sph_exlo_viscosity.h STABLE_CFL); the limit of a fixed step unless cfl_limit
   // was given
   void set_stable_courant(double courant, const std::string &viscosity);
-  // a fixed time step dt against the step h / signal of atom tag at Courant number 1
-  void check_time_step(double dt, double unit_courant_step, tagint tag);
-  // the balance of step is checked at the start of the next step, once the walls have
-  // added the work of step (their end_of_step comes after that of fix sph/exlo), and at
-  // the end of the run
+  // a fixed time step dt against the step h / signal at Courant number 1; limiting_atom
+  // (a collective) names the atom of that signal, and is called only for a message
+  void check_time_step(double dt, double unit_courant_step,
+                       const std::function<tagint()> &limiting_atom);
+  // the balance of step is checked at the end of the step, in the step's one reduction
+  // (fix sph/exlo, after the walls' end of step), and at the end of the run
   bool energy_due(bigint step) const;
   // the largest drift of the run, in the log
   void end_run() const;
