@@ -164,6 +164,7 @@ say "pytest: MPI and restart tests with $LAMMPS_PREFIX/bin/lmp and Open MPI's mp
      "unittest/python/test_pair_loop.py::test_vector_loop_matches_scalar_reference" \
      "unittest/python/test_walls.py::test_taylor_with_wall_on_one_and_two_ranks" \
      "unittest/python/test_python_api.py::test_fields_gathered_from_two_ranks" \
+     unittest/python/test_collectives.py \
      unittest/python/test_plugin_lookup.py) \
   || die "the MPI and restart tests failed against the Open MPI LAMMPS"
 t_pytest=$((SECONDS - t0))
