@@ -252,10 +252,6 @@ def test_wrapper_sees_lammps_and_the_plugin(counted):
         assert lammps_step > 0, f"rank {rank}: no per-step collective of LAMMPS:\n{table(per_step)}"
 
 
-@pytest.mark.xfail(strict=True, reason="issue 24: the styles still make several collectives "
-                   "per step (stable_dt's MPI_Allreduce MAXLOC and MPI_Bcast, the wall's "
-                   "crossing check, the energy check's sums); remove this mark once they are "
-                   "one reduction")
 def test_at_most_one_plugin_collective_per_step(counted):
     """At most one collective per step made by the plugin's styles (directly, or through a
     LAMMPS helper they call), on every rank."""
