@@ -36,6 +36,7 @@
 #include "sph_exlo_timestep.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <iterator>
@@ -240,6 +241,7 @@ void FixSPHExlo::init()
                    mat.eos->uses_energy() ? mat.eos->style() : mat.strength->style());
     }
   guards->init(groupbit, energy_on != 0);
+  atom_loops.set_threads(comm->nthreads);
   step_members.clear();
   for (auto *ifix : modify->get_fix_by_style("^wall/sph/exlo$")) {
     auto *member = static_cast<StepMember *>(ifix->extract("sph/exlo:step_member", dim));
@@ -480,8 +482,11 @@ void FixSPHExlo::initial_integrate(int /*vflag*/)
   for (int k = 0; k < dim; k++)
     if (domain->boundary[k][0] == 1 || domain->boundary[k][1] == 1) fixed_boundary = true;
 
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
+  atom_threads = atom_loops.fewest_threads();    // of the step just completed
+  atom_loops.clear();
+  std::atomic<bool> failed{false};
+  atom_loops.for_each(nlocal, [&](int i) {
+    if (!(mask[i] & groupbit)) return;
     double *s = state[i];
     for (int k = 0; k < 3; k++) s[State::V_START + k] = v[i][k];
     s[State::RHO_START] = s[State::RHO];
@@ -496,10 +501,17 @@ void FixSPHExlo::initial_integrate(int /*vflag*/)
     if (energy_on) s[State::ENERGY] += dt * s[State::DENERGY];
     const Material &mat = material(type[i]);
     StressUpdate::predict(mat, s, dt);
-    if (!(s[State::RHO] > 0.0)) check_state(i, "predictor");
+    if (!(s[State::RHO] > 0.0) || (fixed_boundary && !inside_box(i)))
+      failed.store(true, std::memory_order_relaxed);
     StressUpdate::equation_of_state(mat, s);
-    if (fixed_boundary) check_box(i);
-  }
+  });
+  // the first atom in order that failed, with the message the serial loop gave
+  if (failed)
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      if (!(state[i][State::RHO] > 0.0)) check_state(i, "predictor");
+      if (fixed_boundary) check_box(i);
+    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -521,8 +533,9 @@ void FixSPHExlo::final_integrate()
   double **xsph = rates->xsph;
   const double *rho_sum = rates->rho_sum;    // density by summation, else nullptr
 
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
+  std::atomic<bool> failed{false};
+  atom_loops.for_each(nlocal, [&](int i) {
+    if (!(mask[i] & groupbit)) return;
     double *s = state[i];
     const double inv_m = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
     s[State::STRAIN_RATE] = StressUpdate::equivalent_strain_rate(L[i]);
@@ -551,14 +564,29 @@ void FixSPHExlo::final_integrate()
     s[State::RHO_END] = s[State::RHO];
     s[State::ENERGY_END] = s[State::ENERGY];
     domain->unmap(atom->x[i], atom->image[i], &s[State::X_END]);
-    check_state(i, "corrector");
-  }
+    if (!state_finite(i)) failed.store(true, std::memory_order_relaxed);
+  });
+  if (failed)
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) check_state(i, "corrector");
 }
 
 /* ----------------------------------------------------------------------
    a fixed (non-periodic, not shrink-wrapped) boundary would lose an atom that
    crossed it silently at the next re-neighbouring: name it instead
 ------------------------------------------------------------------------- */
+
+bool FixSPHExlo::inside_box(int i) const
+{
+  const double *x = atom->x[i];
+  for (int k = 0; k < domain->dimension; k++) {
+    if (domain->periodicity[k]) continue;
+    const bool lo_fixed = domain->boundary[k][0] == 1, hi_fixed = domain->boundary[k][1] == 1;
+    if ((lo_fixed && x[k] < domain->boxlo[k]) || (hi_fixed && x[k] >= domain->boxhi[k]))
+      return false;
+  }
+  return true;
+}
 
 void FixSPHExlo::check_box(int i)
 {
@@ -578,6 +606,18 @@ void FixSPHExlo::check_box(int i)
 /* ----------------------------------------------------------------------
    stop with a message naming the atom, the step and the quantity
 ------------------------------------------------------------------------- */
+
+bool FixSPHExlo::state_finite(int i) const
+{
+  const double *s = state[i];
+  const double *v = atom->v[i];
+  const double *x = atom->x[i];
+  bool finite =
+      s[State::RHO] > 0.0 && std::isfinite(s[State::RHO]) && std::isfinite(s[State::ENERGY]);
+  for (int k = 0; k < 6; k++) finite = finite && std::isfinite(s[State::S + k]);
+  for (int k = 0; k < 3; k++) finite = finite && std::isfinite(v[k]) && std::isfinite(x[k]);
+  return finite;
+}
 
 void FixSPHExlo::check_state(int i, const char *where)
 {
@@ -668,22 +708,27 @@ double FixSPHExlo::longitudinal_speed_of(int i) const
                             state[i][State::RHO]);
 }
 
-double FixSPHExlo::local_signal(int &ilimit) const
+double FixSPHExlo::local_signal(int &ilimit)
 {
   double **v = atom->v;
   const double *viscous = rates->viscous_signal;
   const double *contact_omega = rates->contact_frequency;    // nullptr without contact
-  double largest = 0.0;
-  ilimit = -1;
-  for (int i = 0; i < atom->nlocal; i++) {
+  // the signals per atom on the threads, then the largest in atom order (the first of
+  // equal ones, as a serial loop finds it)
+  const int nlocal = atom->nlocal;
+  signal_work.resize(nlocal);
+  atom_loops.for_each(nlocal, [&](int i) {
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     const double h_omega = contact_omega ? h * contact_omega[i] : 0.0;
-    const double signal = signal_speed(longitudinal_speed_of(i), speed, viscous[i], h_omega);
-    if (signal > largest) {
-      largest = signal;
+    signal_work[i] = signal_speed(longitudinal_speed_of(i), speed, viscous[i], h_omega);
+  });
+  double largest = 0.0;
+  ilimit = -1;
+  for (int i = 0; i < nlocal; i++)
+    if (signal_work[i] > largest) {
+      largest = signal_work[i];
       ilimit = i;
     }
-  }
   return largest;
 }
 
@@ -999,6 +1044,8 @@ void *FixSPHExlo::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "xsph") == 0) return (void *) &xsph_eps;
+  // the fewest threads a per-atom loop of the last step ran on, for the tests
+  if (strcmp(name, "sph/exlo:atom_threads") == 0) return (void *) &atom_threads;
   return nullptr;
 }
 

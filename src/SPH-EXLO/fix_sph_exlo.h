@@ -17,6 +17,7 @@ FixStyle(sph/exlo,FixSPHExlo);
 #include "sph_exlo_guards.h"
 #include "sph_exlo_interface.h"
 #include "sph_exlo_step_reduction.h"
+#include "sph_exlo_threads.h"
 
 #include <memory>
 #include <vector>
@@ -96,11 +97,18 @@ class FixSPHExlo : public Fix {
   void initialize_new_atoms();
   void capture_rates(int only_missing);
   void check_state(int i, const char *where);
+  bool state_finite(int i) const;
   void check_box(int i);
+  bool inside_box(int i) const;
+  // the per-atom loops of a step on the threads of the rank; the fewest threads any
+  // of them ran on in the last step (extract "sph/exlo:atom_threads")
+  SPHExlo_NS::AtomLoops atom_loops;
+  double atom_threads = 0.0;
   void check_moved_atoms();
   const SPHExlo_NS::Material &material(int type) const { return materials->of_type(type); }
   // the largest signal speed of this rank's atoms (sph_exlo_timestep.h) and its atom
-  double local_signal(int &ilimit) const;
+  double local_signal(int &ilimit);
+  std::vector<double> signal_work;    // per atom: its signal speed
   double longitudinal_speed_of(int i) const;
   // the atom of the largest signal over all ranks, only for a message (a collective)
   struct LimitingAtom {

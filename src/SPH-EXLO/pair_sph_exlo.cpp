@@ -40,6 +40,7 @@
 #include "sph_exlo_tensor.h"
 #include "sph_exlo_timestep.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <iterator>
@@ -468,6 +469,8 @@ void PairSPHExlo::grow_work_arrays()
 void PairSPHExlo::begin_evaluation()
 {
   grow_work_arrays();
+  atom_loops.set_threads(loop_threads());
+  atom_loops.clear();
   state = fix_state->array_atom;
   xsph_on = false;
   int dim = 0;
@@ -495,28 +498,30 @@ void PairSPHExlo::compute(int eflag, int vflag)
   if (density_summation) sum_density();
 
   const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) start_sums(i);
+  atom_loops.for_each(nall, [this](int i) {
+    start_sums(i);
+  });
   if (correction == CORRECT_CONSERVATIVE) correction_matrices();
 
   if (art_epsilon > 0.0)
-    for (int i = 0; i < nall; i++) {
+    atom_loops.for_each(nall, [this](int i) {
       double sigma[6];
       for (int k = 0; k < 6; k++) sigma[k] = state[i][State::S + k];
       sigma[XX] -= pressure[i];
       sigma[YY] -= pressure[i];
       sigma[ZZ] -= pressure[i];
       artificial_stress(sigma, density[i], art_epsilon, art_stress[i]);
-    }
+    });
 
   // the symmetric bracket sigma_i/rho_i^2 + sigma_j/rho_j^2 is a sum of per-atom
   // terms: form them once per atom instead of twice per pair
   if (momentum_form == SYMMETRIC)
-    for (int i = 0; i < nall; i++) {
+    atom_loops.for_each(nall, [this](int i) {
       const double inv_rho2 = 1.0 / (density[i] * density[i]);
       p_rho2[i] = pressure[i] * inv_rho2;
       for (int k = 0; k < 6; k++) sigma_rho2[i][k] = state[i][State::S + k] * inv_rho2;
       for (int k = 0; k < 3; k++) sigma_rho2[i][k] -= p_rho2[i];
-    }
+    });
 
   evaluate_pairs(term_flags());
   if (contact) {
@@ -640,7 +645,9 @@ void PairSPHExlo::find_held(const MirrorPlane &wall)
   const int nall = atom->nlocal + atom->nghost;
   wall_holds.resize(nall);
   double **v = atom->v;
-  for (int k = 0; k < nall; k++) wall_holds[k] = wall.holds(pressure[k], &state[k][State::S], v[k]);
+  atom_loops.for_each(nall, [&](int k) {
+    wall_holds[k] = wall.holds(pressure[k], &state[k][State::S], v[k]);
+  });
 }
 
 // a bound of the spectral norm of a 3x3 matrix, sqrt(|K|_1 |K|_inf) >= |K|_2, exact for
@@ -755,8 +762,9 @@ void PairSPHExlo::finish_rates()
   const int *type = atom->type;
   const bool average = (momentum_form == AVERAGE);
 
-  for (int i = 0; i < nlocal; i++) {
-    check_isolated(i);
+  std::atomic<bool> isolated{false};
+  atom_loops.for_each(nlocal, [&](int i) {
+    if (support_count[i] == 0.0) isolated.store(true, std::memory_order_relaxed);
     const Material &mat = material(type[i]);
     const double rhoi = density[i];
     const double scale = average ? 1.0 : 1.0 / rhoi;
@@ -765,7 +773,7 @@ void PairSPHExlo::finish_rates()
       for (int b = 0; b < 3; b++) L[a][b] = vgrad[i][3 * a + b] * scale;
     if (correction == CORRECT_CONSERVATIVE) {
       finish_corrected(i, mat, L);
-      continue;
+      return;
     }
     // correction full: the corrected gradient in every rate, the stress power included
     // (which the uncorrected force does not do work with)
@@ -785,7 +793,10 @@ void PairSPHExlo::finish_rates()
     }
     for (int k = 0; k < 9; k++) vgrad[i][k] = L[k / 3][k % 3];
     viscous_signal[i] = viscous_signal_of(csound[i], mu_max[i]);
-  }
+  });
+  // (the error is raised after the threaded loop, for the first such atom)
+  if (isolated)
+    for (int i = 0; i < nlocal; i++) check_isolated(i);
 }
 
 /* ----------------------------------------------------------------------
@@ -1080,6 +1091,14 @@ void *PairSPHExlo::extract(const char *name, int &dim)
   if (strcmp(name, "sph/exlo:scalar_loops") == 0) return (void *) &loops_run[0];
   if (strcmp(name, "sph/exlo:vector_loops") == 0) return (void *) &loops_run[1];
   if (strcmp(name, "sph/exlo:loop_threads") == 0) return (void *) &last_loop_threads;
+  // the fewest threads a per-atom loop of the last evaluation ran on, and of the last
+  // step of fix sph/exlo (sph_exlo_threads.h)
+  if (strcmp(name, "sph/exlo:atom_threads") == 0) {
+    pair_atom_threads = atom_loops.fewest_threads();
+    return (void *) &pair_atom_threads;
+  }
+  if (strcmp(name, "sph/exlo:fix_atom_threads") == 0 && fix_state)
+    return fix_state->extract("sph/exlo:atom_threads", dim);
   // contact friction reads the acceleration of the last step of the ghost atoms
   if (strcmp(name, "sph/exlo:ghost_acceleration") == 0) {
     ghost_acceleration = contact && contact->friction() > 0.0;

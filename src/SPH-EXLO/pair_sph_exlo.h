@@ -20,6 +20,7 @@ PairStyle(sph/exlo,PairSPHExlo);
 #include "sph_exlo_pair_block.h"
 #include "sph_exlo_pair_interaction.h"
 #include "sph_exlo_pair_pack.h"
+#include "sph_exlo_threads.h"
 #include "sph_exlo_viscosity.h"
 
 #include <memory>
@@ -69,6 +70,9 @@ class PairSPHExlo : public Pair {
   // thread), threads of the last evaluation by the vector loop
   double loops_run[2] = {0.0, 0.0};
   double last_loop_threads = 0.0;
+  // the per-atom loops of an evaluation on the threads of the rank (sph_exlo_threads.h)
+  SPHExlo_NS::AtomLoops atom_loops;
+  double pair_atom_threads = 0.0;
   int momentum_form;
   double art_epsilon;                   // Monaghan artificial stress factor, 0 = off
   int art_power;                        // exponent n of W(r)/W(dp)

@@ -76,7 +76,8 @@ def max_relative_difference(a, b):
 def run_counted(tmp_path, name, pair_options, fix_options="", package=""):
     """The scene in a Python child process; returns the snapshot and which loop evaluated
     the real pairs: (vector evaluations, scalar evaluations, threads of the last vector
-    one), from the pair style's extract counters. A child process, not this one: a LAMMPS
+    one, fewest threads of a per-atom loop of the pair's last evaluation, the same of fix
+    sph/exlo's last step), from the pair style's extract counters. A child process, not this one: a LAMMPS
     started in the test process would initialise MPI there (as a singleton), and the
     mpirun of a later test would inherit that MPI's environment (seen with Open MPI)."""
     script = tmp_path / f"in.{name}"
@@ -88,7 +89,8 @@ import sphexlo
 lmp = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-var", "out", {str(out)!r}])
 lmp.file({str(script)!r})
 loops = [lmp.extract_pair(key) for key in
-         ("sph/exlo:vector_loops", "sph/exlo:scalar_loops", "sph/exlo:loop_threads")]
+         ("sph/exlo:vector_loops", "sph/exlo:scalar_loops", "sph/exlo:loop_threads",
+          "sph/exlo:atom_threads", "sph/exlo:fix_atom_threads")]
 lmp.close()
 print("LOOPS", json.dumps(loops))
 """
@@ -119,10 +121,10 @@ def test_vector_loop_matches_scalar_reference(tmp_path, label, pair_options, fix
     """100 steps with each loop. Bound 1e-12 relative (measured: 0, the same sums). The
     counters of the pair style show that each loop ran: loop scalar only the scalar one;
     loop vector the vector one on every evaluation but those of the thermo output."""
-    scalar, (v_count, s_count, _threads) = run_counted(tmp_path, "scalar", pair_options + " loop scalar",
+    scalar, (v_count, s_count, *_threads) = run_counted(tmp_path, "scalar", pair_options + " loop scalar",
                                                        fix_options)
     assert v_count == 0 and s_count >= EVALUATIONS
-    vector, (v_count, s_count, _threads) = run_counted(tmp_path, "vector", pair_options + " loop vector",
+    vector, (v_count, s_count, *_threads) = run_counted(tmp_path, "vector", pair_options + " loop vector",
                                                        fix_options)
     assert v_count >= EVALUATIONS - THERMO_EVALUATIONS and s_count <= THERMO_EVALUATIONS, (v_count, s_count)
     diff = max_relative_difference(scalar, vector)
@@ -134,16 +136,21 @@ def test_vector_loop_matches_scalar_reference(tmp_path, label, pair_options, fix
 @pytest.mark.parametrize("viscosity", ["monaghan", "limited"])
 def test_two_threads_match_one(tmp_path, viscosity):
     """package omp 1 against package omp 2 on one rank. Bound 1e-12 relative. The pair
-    style's counters show that the vector loop ran on 1 and on 2 threads; a plugin built
-    without OpenMP (SPHEXLO_OPENMP=OFF) runs one thread, and the test says so."""
-    one, (v_one, _s, threads_one) = run_counted(tmp_path, "one", f"viscosity {viscosity}",
-                                                package="package omp 1")
-    two, (v_two, _s, threads_two) = run_counted(tmp_path, "two", f"viscosity {viscosity}",
-                                                package="package omp 2")
+    style's counters show that the vector loop ran on 1 and on 2 threads, and so did every
+    per-atom loop of the step (the pair's: sums, brackets, wall holds, rates; the fix's:
+    predictor, corrector, signal speeds); a plugin built without OpenMP
+    (SPHEXLO_OPENMP=OFF) runs one thread, and the test says so."""
+    one, (v_one, _s, threads_one, atoms_one, fix_one) = run_counted(
+        tmp_path, "one", f"viscosity {viscosity}", package="package omp 1")
+    two, (v_two, _s, threads_two, atoms_two, fix_two) = run_counted(
+        tmp_path, "two", f"viscosity {viscosity}", package="package omp 2")
     assert v_one > 0 and v_two > 0 and threads_one == 1
+    assert atoms_one == 1 and fix_one == 1, (atoms_one, fix_one)
     if threads_two == 1:
         pytest.fail("package omp 2 ran the pair loop on one thread: is the plugin built with OpenMP?")
     assert threads_two == 2
+    assert atoms_two == 2 and fix_two == 2, (
+        f"a per-atom loop ran on fewer threads than the rank has: pair {atoms_two}, fix {fix_two}")
     diff = max_relative_difference(one, two)
     print(f"{viscosity}: 1 vs 2 threads max relative difference {diff:.3e}")
     assert diff <= 1e-12

@@ -1,0 +1,85 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPH-EXLO: the per-atom loops of a step on the threads of the rank
+------------------------------------------------------------------------- */
+
+// The pair loop runs on the threads of the rank (package omp, comm->nthreads); so do the
+// per-atom loops around it, or their serial share caps the speed-up of a step (issue 24:
+// 18 % of a step was serial). Every loop here writes atom i only, so the results do not
+// depend on the number of threads. A body must not throw (LAMMPS errors do): it raises a
+// flag, and the caller finds the atom and stops after the loop, with the message the
+// serial loop would have given for the first such atom.
+//
+// Each loop records how many threads ran it; the tests read the fewest of the last
+// evaluation to check that every loop ran threaded (pair extract "sph/exlo:atom_threads").
+
+#ifndef SPH_EXLO_THREADS_H
+#define SPH_EXLO_THREADS_H
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+#include <algorithm>
+
+namespace SPHExlo_NS {
+
+class AtomLoops {
+ public:
+  // the threads of the rank; 1 without OpenMP
+  void set_threads(int n)
+  {
+#if defined(_OPENMP)
+    nthreads = n > 1 ? n : 1;
+#else
+    (void) n;
+    nthreads = 1;
+#endif
+  }
+  int threads() const
+  {
+    return nthreads;
+  }
+
+  // body(i) for i = 0 .. n-1, each i on one thread
+  template <class Body> void for_each(int n, const Body &body)
+  {
+#if defined(_OPENMP)
+    if (nthreads > 1) {
+      int ran = 1;
+#pragma omp parallel num_threads(nthreads)
+      {
+#pragma omp single nowait
+        ran = omp_get_num_threads();
+#pragma omp for schedule(static)
+        for (int i = 0; i < n; i++) body(i);
+      }
+      record(ran);
+      return;
+    }
+#endif
+    for (int i = 0; i < n; i++) body(i);
+    record(1);
+  }
+
+  // the fewest threads a loop ran on since the last clear(), 0 if none ran
+  double fewest_threads() const
+  {
+    return fewest;
+  }
+  void clear()
+  {
+    fewest = 0.0;
+  }
+
+ private:
+  int nthreads = 1;
+  double fewest = 0.0;
+  void record(int ran)
+  {
+    fewest = fewest == 0.0 ? ran : std::min(fewest, static_cast<double>(ran));
+  }
+};
+
+}    // namespace SPHExlo_NS
+
+#endif
