@@ -1,8 +1,8 @@
 """Throughput of the pair loop variants beside MACHDYN's smd/ulsph, side by side in one run.
 
     python bench/throughput.py [--refine 2 4] [--steps 200] [--repeat 3]
-        [--portable PLUGIN.so] [--host PLUGIN.so] [--threads 2] [--vars NAME=VALUE ...]
-        [--out bench/results]
+        [--portable PLUGIN.so] [--host PLUGIN.so] [--baseline PLUGIN.so] [--threads 2]
+        [--vars NAME=VALUE ...] [--only LABEL ...] [--out bench/results]
 
 Runs the first --steps steps of the 3-D Taylor impact (examples/taylor-3d) at each
 --refine, one rank, with
@@ -11,7 +11,12 @@ Runs the first --steps steps of the 3-D Taylor impact (examples/taylor-3d) at ea
 * sph/exlo scalar: the portable build with `pair_style ... loop scalar` (the reference);
 * sph/exlo vector: the portable build, default vector loop;
 * sph/exlo vector (host): the build of --host (cmake -D SPHEXLO_HOST_ARCH=ON);
-* sph/exlo vector, N threads: the portable build with `-pk omp N` (--threads N).
+* sph/exlo vector, N threads: the portable build with `-pk omp N` (--threads N);
+* with --baseline, the vector loop on 1 and N threads of another build (for example the
+  plugin of the last commit before a change), so that a change is measured side by side.
+
+--only keeps the variants whose label starts with one of the given words (e.g. --only
+"sph/exlo vector" baseline, to time threads without the long MACHDYN runs).
 
 The variants run in turn, A B C ... A B C ..., --repeat times, so that a change of the
 load affects all alike; the medians are reported. The rate is particle-steps per second
@@ -46,6 +51,11 @@ def variants(args):
     if args.threads > 1:
         out.append((f"sph/exlo vector, {args.threads} threads", exlo, dict(own), args.portable,
                     ("-pk", "omp", str(args.threads))))
+    if args.baseline:
+        out.append(("baseline vector", exlo, dict(own), args.baseline, ()))
+        if args.threads > 1:
+            out.append((f"baseline vector, {args.threads} threads", exlo, dict(own), args.baseline,
+                        ("-pk", "omp", str(args.threads))))
     return out
 
 
@@ -106,12 +116,15 @@ def main():
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--portable", default=None, help="plugin of the portable build (default: installed)")
     parser.add_argument("--host", default=None, help="plugin built with -D SPHEXLO_HOST_ARCH=ON")
+    parser.add_argument("--baseline", default=None, help="another build, measured beside the portable one")
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--vars", nargs="*", default=[], metavar="NAME=VALUE",
                         help="variables of the sph/exlo runs, e.g. viscosity=monaghan")
+    parser.add_argument("--only", nargs="*", default=[], metavar="LABEL")
     parser.add_argument("--out", default=os.path.join(HERE, "results"))
     args = parser.parse_args()
-    all_variants = variants(args)
+    all_variants = [v for v in variants(args)
+                    if not args.only or any(v[0].startswith(word) for word in args.only)]
     labels = [v[0] for v in all_variants]
     runs = []
     with tempfile.TemporaryDirectory() as workdir:

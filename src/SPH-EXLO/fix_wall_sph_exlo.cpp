@@ -218,9 +218,9 @@ void FixWallSPHExlo::check_placement()
 double FixWallSPHExlo::particle_spacing(int i, double rho0) const
 {
   const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-  if (utils::strmatch(force->pair_style, "^sph/exlo/rz"))
-    return std::sqrt(m / (2.0 * M_PI * atom->x[i][0] * rho0));
-  return std::pow(m / rho0, 1.0 / domain->dimension);
+  int dim = 0;
+  const auto *rings = static_cast<const int *>(force->pair->extract("sph/exlo:axisymmetric", dim));
+  return reference_spacing(m, rho0, domain->dimension, (rings && *rings) ? atom->x[i][0] : 0.0);
 }
 
 /* ---------------------------------------------------------------------- */

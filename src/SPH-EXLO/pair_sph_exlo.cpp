@@ -413,8 +413,8 @@ void PairSPHExlo::init_style()
     inv_w_spacing.assign((n + 1) * (n + 1), 0.0);
     for (int i = 1; i <= n; i++)
       for (int j = 1; j <= n; j++) {
-        const double dpi = std::pow(atom->mass[i] / material(i).rho0, 1.0 / dim);
-        const double dpj = std::pow(atom->mass[j] / material(j).rho0, 1.0 / dim);
+        const double dpi = reference_spacing(atom->mass[i], material(i).rho0, dim);
+        const double dpj = reference_spacing(atom->mass[j], material(j).rho0, dim);
         inv_w_spacing[i * (n + 1) + j] = 1.0 / kern.w(0.5 * (dpi + dpj));
       }
   }
@@ -495,6 +495,7 @@ void PairSPHExlo::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   begin_evaluation();
   if (update->setupflag) check_positions();
+  find_holds();
   if (density_summation) sum_density();
 
   const int nall = atom->nlocal + atom->nghost;
@@ -610,9 +611,10 @@ void PairSPHExlo::sum_density()
   const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    for (const auto &wall : walls)
-      if (wall.distance(x[i]) < support)
-        rho_sum[i] += mass_of(i) * kern.w(mirror_distance(wall, x[i], x[i]));
+    // the images as the force loop forms them: of j for i when the wall holds both
+    for (std::size_t w = 0; w < walls.size(); w++)
+      if (walls[w].distance(x[i]) < support && wall_holds[w][i])
+        rho_sum[i] += mass_of(i) * kern.w(mirror_distance(walls[w], x[i], x[i]));
     const int *jlist = firstneigh[i];
     const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
     for (int jj = 0; jj < jnum; jj++) {
@@ -623,8 +625,10 @@ void PairSPHExlo::sum_density()
       const double w = kern.w(std::sqrt(rsq));
       rho_sum[i] += mass_of(j) * w;
       if (newton_pair || j < nlocal) rho_sum[j] += mass_of(i) * w;
-      for (const auto &wall : walls) {
+      for (std::size_t w = 0; w < walls.size(); w++) {
+        const MirrorPlane &wall = walls[w];
         if (wall.distance(x[i]) >= support || wall.distance(x[j]) >= support) continue;
+        if (!wall_holds[w][i] || !wall_holds[w][j]) continue;
         const double wm = kern.w(mirror_distance(wall, x[i], x[j]));
         rho_sum[i] += mass_of(j) * wm;                                   // image of j seen by i
         if (newton_pair || j < nlocal) rho_sum[j] += mass_of(i) * wm;    // image of i seen by j
@@ -639,15 +643,21 @@ void PairSPHExlo::sum_density()
   comm->forward_comm(this);
 }
 
-// whether `wall` holds each local and ghost atom (sph_exlo_mirror.h)
-void PairSPHExlo::find_held(const MirrorPlane &wall)
+// whether each wall holds each local and ghost atom (sph_exlo_mirror.h), with the
+// pressure of the state (with density by summation, that of the last step's density)
+void PairSPHExlo::find_holds()
 {
   const int nall = atom->nlocal + atom->nghost;
-  wall_holds.resize(nall);
   double **v = atom->v;
-  atom_loops.for_each(nall, [&](int k) {
-    wall_holds[k] = wall.holds(pressure[k], &state[k][State::S], v[k]);
-  });
+  wall_holds.resize(walls.size());
+  for (std::size_t w = 0; w < walls.size(); w++) {
+    const MirrorPlane &wall = walls[w];
+    std::vector<char> &held = wall_holds[w];
+    held.resize(nall);
+    atom_loops.for_each(nall, [&](int k) {
+      held[k] = wall.holds(state[k][State::PRESSURE], &state[k][State::S], v[k]);
+    });
+  }
 }
 
 // a bound of the spectral norm of a 3x3 matrix, sqrt(|K|_1 |K|_inf) >= |K|_2, exact for
@@ -703,10 +713,11 @@ void PairSPHExlo::correction_matrices()
     }
   }
   // the mirrors of the walls, as mirror_pairs sees them: the image of j acts on i
-  for (const auto &wall : walls) {
-    find_held(wall);
+  for (std::size_t w = 0; w < walls.size(); w++) {
+    const MirrorPlane &wall = walls[w];
+    const std::vector<char> &held = wall_holds[w];
     auto image = [&](int i, int j) {
-      if (!wall_holds[i] || !wall_holds[j]) return;
+      if (!held[i] || !held[j]) return;
       double xm[3];
       wall.mirror_position(x[j], xm);
       const double del[3] = {x[i][0] - xm[0], x[i][1] - xm[1], x[i][2] - xm[2]};
@@ -1069,6 +1080,8 @@ void *PairSPHExlo::extract(const char *name, int &dim)
   dim = 0;
   if (strcmp(name, "h") == 0) return (void *) &h_input;
   if (strcmp(name, "sph/exlo:materials") == 0) return (void *) &materials;
+  // whether a particle is a ring (x = r) whose volume is 2 pi r dx^2 (particle_volume)
+  if (strcmp(name, "sph/exlo:axisymmetric") == 0) return (void *) &axisymmetric;
   if (strcmp(name, "sph/exlo:rates") == 0) return (void *) &rates;
   if (strcmp(name, "sph/exlo:stable_cfl") == 0) {
     stable_courant =

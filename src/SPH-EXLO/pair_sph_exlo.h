@@ -70,6 +70,7 @@ class PairSPHExlo : public Pair {
   // thread), threads of the last evaluation by the vector loop
   double loops_run[2] = {0.0, 0.0};
   double last_loop_threads = 0.0;
+  int axisymmetric = 0;    // 1: the particles are rings about the y axis (sph/exlo/rz)
   // the per-atom loops of an evaluation on the threads of the rank (sph_exlo_threads.h)
   SPHExlo_NS::AtomLoops atom_loops;
   double pair_atom_threads = 0.0;
@@ -129,8 +130,11 @@ class PairSPHExlo : public Pair {
   std::vector<SPHExlo_NS::MirrorPlane> walls;    // refreshed before every evaluation
   // per local and ghost atom: whether the wall of the current loop holds it
   // (MirrorPlane::holds); a pair with an image is formed when the wall holds both
-  std::vector<char> wall_holds;
-  void find_held(const SPHExlo_NS::MirrorPlane &wall);
+  // per wall and local or ghost atom: whether the wall holds it (sph_exlo_mirror.h), from
+  // the state the fix forwarded; found once per evaluation, so that density summation,
+  // the moment matrices and the force loop form the same pairs with images
+  std::vector<std::vector<char>> wall_holds;
+  void find_holds();
 
   int term_flags() const;
   int reverse_size() const;

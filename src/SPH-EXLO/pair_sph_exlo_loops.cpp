@@ -453,11 +453,12 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
 
   const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
 
-  for (const auto &wall : walls) {
-    find_held(wall);
+  for (std::size_t w = 0; w < walls.size(); w++) {
+    const MirrorPlane &wall = walls[w];
+    const std::vector<char> &held = wall_holds[w];
     // the image of particle j, as seen by particle i: formed when the wall holds both
     auto interact = [&](int i, int j) {
-      if (!wall_holds[i] || !wall_holds[j]) return;
+      if (!held[i] || !held[j]) return;
       double xm[3];
       wall.mirror_position(x[j], xm);
       const double del[3] = {x[i][0] - xm[0], x[i][1] - xm[1], x[i][2] - xm[2]};

@@ -74,6 +74,14 @@ static constexpr double TWO_PI = 6.28318530717958647692;
 PairSPHExloRZ::PairSPHExloRZ(LAMMPS *lmp) :
     PairSPHExlo(lmp), hoop_form(HOOP_EXACT), axis_dt(1), nmax_rz(0), kappa(nullptr), eta(nullptr)
 {
+  axisymmetric = 1;
+  // the axis r = 0 reflects like a fixed free-slip plane that never lets go
+  axis_plane.axis = 0;
+  axis_plane.side = 1;
+  axis_plane.position = 0.0;
+  axis_plane.velocity = 0.0;
+  axis_plane.noslip = false;
+  axis_plane.bonded = true;
 }
 
 PairSPHExloRZ::~PairSPHExloRZ()
@@ -340,44 +348,47 @@ void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, const Viscosity &
   double **x = atom->x;
   double **v = atom->v;
   double *xm = buf[0], *vm = buf[1], *Bm = buf[2];
+  // the image: the wall's reflection, then the axis's, each a MirrorPlane
+  // (sph_exlo_mirror.h; the axis is the plane r = 0 with free slip). What the
+  // Axisymmetric pair reads is in the meridian plane: x, y, and B_xx, B_yy, B_xy.
   double Lm[9];
-  // the image's velocity gradient Q L R (sph_exlo_mirror.h) in the meridian plane:
-  // x' = R x, v' = Q v with diagonal sign matrices q (velocity) and r (position)
-  double q[2] = {1.0, 1.0}, rr[2] = {1.0, 1.0};
-  for (int k = 0; k < 2; k++) {
-    xm[k] = x[j][k];
-    vm[k] = v[j][k];
-  }
+  xm[0] = x[j][0];
+  xm[1] = x[j][1];
+  xm[2] = 0.0;
+  vm[0] = v[j][0];
+  vm[1] = v[j][1];
+  vm[2] = 0.0;
+  for (int k = 0; k < 6; k++) Bm[k] = 0.0;
   Bm[XX] = sigma_rho2[j][XX];
   Bm[YY] = sigma_rho2[j][YY];
   Bm[XY] = sigma_rho2[j][XY];
+  const double *L = state[j] + State::VGRAD;
+  for (int k = 0; k < 9; k++) Lm[k] = 0.0;
+  if (Viscosity::NEEDS_GRADIENT)
+    for (int a = 0; a < 2; a++)
+      for (int c = 0; c < 2; c++) Lm[3 * a + c] = L[3 * a + c];
+  auto reflect = [&](const MirrorPlane &plane) {
+    double t[9];
+    plane.mirror_position(xm, t);
+    for (int k = 0; k < 3; k++) xm[k] = t[k];
+    plane.mirror_velocity(vm, t);
+    for (int k = 0; k < 3; k++) vm[k] = t[k];
+    plane.mirror_stress(Bm, t);
+    for (int k = 0; k < 6; k++) Bm[k] = t[k];
+    if (Viscosity::NEEDS_GRADIENT) {
+      plane.mirror_gradient(Lm, t);
+      for (int k = 0; k < 9; k++) Lm[k] = t[k];
+    }
+  };
   if (img.wall) {
     const MirrorPlane &w = *img.wall;
     // formed when the wall holds both particles (sph_exlo_mirror.h)
     if (!w.holds(pressure[j], &state[j][State::S], v[j]) ||
         !w.holds(pressure[ia], &state[ia][State::S], v[ia]))
       return;
-    xm[1] = 2.0 * w.position - xm[1];
-    vm[1] = 2.0 * w.velocity - vm[1];
-    if (w.noslip) vm[0] = -vm[0];
-    Bm[XY] = -Bm[XY];
-    rr[1] = -1.0;
-    q[1] = -1.0;
-    if (w.noslip) q[0] = -1.0;
+    reflect(w);
   }
-  if (img.axis) {
-    xm[0] = -xm[0];
-    vm[0] = -vm[0];
-    Bm[XY] = -Bm[XY];
-    rr[0] = -rr[0];
-    q[0] = -q[0];
-  }
-  if (Viscosity::NEEDS_GRADIENT) {
-    const double *L = state[j] + State::VGRAD;
-    for (int k = 0; k < 9; k++) Lm[k] = 0.0;
-    for (int a = 0; a < 2; a++)
-      for (int c = 0; c < 2; c++) Lm[3 * a + c] = q[a] * L[3 * a + c] * rr[c];
-  }
+  if (img.axis) reflect(axis_plane);
   const double sign = img.axis ? -1.0 : 1.0;
   const double del[3] = {x[ia][0] - xm[0], x[ia][1] - xm[1], 0.0};
   const double rsq = del[0] * del[0] + del[1] * del[1];

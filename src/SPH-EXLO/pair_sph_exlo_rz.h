@@ -45,6 +45,7 @@ class PairSPHExloRZ : public PairSPHExlo {
     const SPHExlo_NS::MirrorPlane *wall;    // nullptr: no wall reflection
     bool axis;                              // reflected across r = 0
   };
+  SPHExlo_NS::MirrorPlane axis_plane;    // the reflection across r = 0
 
   void prepare_atoms();
   template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>

@@ -167,7 +167,7 @@ void SPHExloContact::init(const MaterialTable &materials, double h)
                  "{}: material {} (atom type {}) has no bulk modulus at its reference "
                  "state",
                  cmd, mat.name, t);
-    contact_radius[t] = 0.5 * std::pow(atom->mass[t] / mat.rho0, 1.0 / dim);
+    contact_radius[t] = 0.5 * reference_spacing(atom->mass[t], mat.rho0, dim);
     // the contact must be found in the neighbour list of the SPH sums (cutoff 2h)
     if (2.0 * contact_radius[t] > 2.0 * h)
       error->all(FLERR,

@@ -15,6 +15,7 @@
 #include "force.h"
 #include "lattice.h"
 #include "modify.h"
+#include "pair.h"
 #include "update.h"
 
 #include "sph_exlo_args.h"
@@ -162,7 +163,10 @@ void SPHExloGuards::check_masses(const MaterialTable &materials, const double *n
   if (!nearest) return;
   const int dim = domain->dimension;
   const int ntypes = atom->ntypes;
-  const bool rings = utils::strmatch(force->pair_style, "^sph/exlo/rz");
+  int flag_dim = 0;
+  const auto *axisymmetric =
+      static_cast<const int *>(force->pair->extract("sph/exlo:axisymmetric", flag_dim));
+  const bool rings = axisymmetric && *axisymmetric;
   if (static_cast<int>(reference.size()) != ntypes + 1) reference.resize(ntypes + 1);
   // per type: sum of log(m / rho0), sum of log V/f, sum of log dx, count of measured
   // atoms, then sum of log(m / rho0) and count over all atoms
@@ -176,7 +180,7 @@ void SPHExloGuards::check_masses(const MaterialTable &materials, const double *n
     local[N * t + 5] += 1.0;
     const double dx = nearest[i];
     if (!(dx > 0.0 && std::isfinite(dx))) continue;    // no neighbour within 2h
-    const double volume = rings ? 2.0 * M_PI * atom->x[i][0] * dx * dx : std::pow(dx, dim);
+    const double volume = particle_volume(dx, dim, rings ? atom->x[i][0] : 0.0);
     local[N * t] += log_m;
     local[N * t + 1] += std::log(volume);
     local[N * t + 2] += std::log(dx);

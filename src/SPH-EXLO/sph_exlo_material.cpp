@@ -5,6 +5,7 @@
 #include "sph_exlo_material.h"
 
 #include "sph_exlo_params.h"
+#include "sph_exlo_timestep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +18,18 @@ namespace SPHExlo_NS {
 
 double Material::reference_longitudinal_speed() const
 {
-  const double c = eos->reference_sound_speed();
-  return std::sqrt(c * c + 4.0 * strength->shear_modulus() / (3.0 * rho0));
+  return longitudinal_speed(eos->reference_sound_speed(), strength->shear_modulus(), rho0);
+}
+
+double particle_volume(double dx, int dim, double ring_radius)
+{
+  return ring_radius > 0.0 ? 2.0 * M_PI * ring_radius * dx * dx : std::pow(dx, dim);
+}
+
+double reference_spacing(double mass, double rho0, int dim, double ring_radius)
+{
+  return ring_radius > 0.0 ? std::sqrt(mass / (2.0 * M_PI * ring_radius * rho0))
+                           : std::pow(mass / rho0, 1.0 / dim);
 }
 
 namespace {

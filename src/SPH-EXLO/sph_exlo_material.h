@@ -49,6 +49,13 @@ struct Material {
   double reference_longitudinal_speed() const;
 };
 
+// The volume a particle stands for at the spacing dx: dx^dim, or for a ring of an
+// axisymmetric body at radius ring_radius > 0, 2 pi r dx^2 (0: not a ring).
+// reference_spacing is its inverse at the reference density, the spacing of a particle
+// of mass m and volume m / rho0. Every style takes the spacing from here.
+double particle_volume(double dx, int dim, double ring_radius = 0.0);
+double reference_spacing(double mass, double rho0, int dim, double ring_radius = 0.0);
+
 // parse the text of a material file; 'source' names it in error messages
 std::vector<Material> parse_material_text(const std::string &text, const std::string &source);
 

@@ -576,3 +576,20 @@ TEST(ParamList, NumbersAndKeys)
   EXPECT_NO_THROW(p.finish());
   EXPECT_THROW(p.require("c"), MaterialError);
 }
+
+// the volume of a particle at its spacing and the spacing of a particle of given mass
+// at the reference density, Cartesian and as a ring about the axis
+TEST(Material, ParticleVolumeAndReferenceSpacing)
+{
+  const double rho0 = 7850.0, dx = 1.0e-3;
+  EXPECT_DOUBLE_EQ(particle_volume(dx, 3), 1.0e-9);
+  EXPECT_DOUBLE_EQ(particle_volume(dx, 2), 1.0e-6);
+  // a ring of radius r and cross-section dx^2 holds 2 pi r dx^2
+  EXPECT_DOUBLE_EQ(particle_volume(dx, 2, 4.0e-3), 2.0 * M_PI * 4.0e-3 * 1.0e-6);
+  for (int dim : {2, 3}) {
+    const double m = rho0 * particle_volume(dx, dim);
+    EXPECT_NEAR(reference_spacing(m, rho0, dim), dx, 1e-15);
+  }
+  const double ring_mass = rho0 * particle_volume(dx, 2, 4.0e-3);
+  EXPECT_NEAR(reference_spacing(ring_mass, rho0, 2, 4.0e-3), dx, 1e-15);
+}

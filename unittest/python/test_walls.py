@@ -347,3 +347,37 @@ def test_contact_wall_puts_back_what_a_fast_piston_passes(lmp):
     assert reflected > 0 and reflected % 16 == 0
     z = lmp.numpy.extract_atom("x")[: lmp.extract_setting("nlocal"), 2]
     assert z.min() > 0.0
+
+
+def test_density_summation_sees_the_images_the_forces_see(lmp):
+    """Density by summation and the force loop form the same pairs with the images of a
+    contact wall. A laterally periodic block of 10 layers, its lowest dx/2 above the wall,
+    starts in tension (d_sph_rho 7700 kg/m^3, below rho0) and moves away from the wall at
+    1 m/s: the wall holds none of its particles, and the force loop forms no image. Its
+    lowest layer is then a free surface like its top layer, and at the set-up (run 0, no
+    motion) the two must have the same summed density (bound 1e-12 relative: the block is
+    symmetric). An image kept in the summation alone gives the lowest layer the density
+    of the interior, 26 % above that of the top."""
+    for command in [
+        "units si", "dimension 3", "boundary p p s", "atom_style atomic",
+        "atom_modify map array", "lattice sc 1.0e-3 origin 0.5 0.5 0.5",
+        "region box block 0 6 0 6 0 30", "create_box 1 box",
+        "region blk block 0 6 0 6 0 10", "create_atoms 1 region blk",
+        "mass 1 7.85e-6", "neighbor 2.0e-4 bin",
+        "fix state all property/atom d_sph_rho", "set group all d_sph_rho 7700.0",
+        "pair_style sph/exlo 1.2e-3 density summation",
+        f"pair_coeff * * {IRON} ArmcoIronElastic",
+        "fix int all sph/exlo cfl 0.3", "fix w all wall/sph/exlo zlo 0.0",
+        "velocity all set 0 0 1.0 units box",
+        "compute s all sph/exlo/atom rho",
+        "run 0",
+    ]:
+        lmp.command(command)
+    n = lmp.extract_setting("nlocal")
+    z = lmp.numpy.extract_atom("x")[:n, 2]
+    rho = np.array(lmp.numpy.extract_compute("s", 1, 1)[:n])
+    bottom, top, middle = rho[z < 1.0e-3], rho[z > 9.0e-3], rho[(z > 4.0e-3) & (z < 6.0e-3)]
+    print(f"summed density: lowest layer {bottom.mean():.6f}, top layer {top.mean():.6f}, "
+          f"middle {middle.mean():.3f} kg/m^3")
+    assert middle.mean() > 1.2 * top.mean(), "the free surface should be well below the interior"
+    assert bottom.mean() == pytest.approx(top.mean(), rel=1e-12)
