@@ -189,3 +189,78 @@ def test_throughput_table():
         refine, steps, repeat = ["2"], 10, 2
     text = tp.markdown(rows, Args)
     assert "| 2 | sph/exlo vector | 100 | 0.250 | 0.60 | 2.50 | 1.67 | 9 | 0.70 |" in text
+
+
+CALLGRIND = """# callgrind format
+version: 1
+creator: callgrind-3.19.0
+positions: line
+events: Ir
+summary: 1000
+
+ob=(1) /lib/liblammps.so.0
+fl=(1) ???
+fn=(1) main
+0 10
+cob=(2) /tmp/build/new.so
+cfi=(1)
+cfn=(2) LAMMPS_NS::PairSPHExlo::compute(int, int)
+calls=1 0
+0 900
++2 5
+ob=(2)
+fl=(1)
+fn=(2)
+0 800
+fi=(2) /src/kernel.h
+-3 70
+fe=(1)
+* 30
+fn=(3) std::vector<std::pair<int, int>, std::allocator<std::pair<int, int> > >::size() const
+0 1
+"""
+
+
+def test_callgrind_steps_parse():
+    cg = load_bench("callgrind_steps")
+    total, functions = cg.parse_callgrind(CALLGRIND.splitlines(True), "/tmp/build/new.so")
+    pair = "LAMMPS_NS::PairSPHExlo::compute(int, int) [plugin]"
+    # the call's inclusive 900 is not main's own; inlined lines count to the function
+    assert total == 1000
+    assert functions == {"main [liblammps.so.0]": 15, pair: 900,
+                         "std::vector<std::pair<int, int>, std::allocator<std::pair<int, int> > >::size() const [plugin]": 1}
+    assert cg.object_name("/x/sphexloplugin.so") == "plugin"
+    assert cg.short_name("std::vector<std::pair<int, int>, std::allocator<std::pair<int, int> > >::size() const [plugin]") \
+        == "std::vector<std::pair<...>, std::allocator<...> >::size() const [plugin]"
+    assert cg.short_name("operator<<(A<B<C> >, int) [x.so]") == "operator<<(A<B<C> >, int) [x.so]"
+    assert cg.short_name("f(a|b)") == "f(a\\|b)"
+
+
+def test_callgrind_steps_tables():
+    cg = load_bench("callgrind_steps")
+
+    def run(steps, total, pair, fix):
+        return {"atoms": 100, "steps": steps, "total": total,
+                "functions": {"pair [plugin]": pair, "fix [plugin]": fix}}
+    before = cg.per_particle_step(run(10, 1000, 100, 50), run(30, 201000, 150100, 10050))
+    after = cg.per_particle_step(run(10, 1000, 100, 50), run(30, 221000, 170100, 8050))
+    assert before["total"] == 100.0 and before["functions"] == {"pair [plugin]": 75.0, "fix [plugin]": 5.0}
+    assert after["total"] == 110.0
+    rows = cg.top_differences([before, after], 5)
+    assert rows == [("pair [plugin]", [75.0, 85.0], [10.0]), ("fix [plugin]", [5.0, 4.0], [-1.0])]
+    with pytest.raises(ValueError):
+        cg.per_particle_step(run(10, 0, 0, 0), dict(run(30, 0, 0, 0), atoms=99))
+    info = {"refine": "1", "threads": 1, "valgrind": "valgrind-3.19.0", "steps": [10, 30], "vars": [],
+            "date": "2026-12-20", "nproc": 2, "cpu": "AMD EPYC", "plugins": ["/a/old.so", "/a/new.so"]}
+    text = cg.markdown(["before", "after"], [before, after], rows, info)
+    assert "| after | `/a/new.so` | 110 | 1.100 |" in text
+    assert "| pair [plugin] | 75.0 | 85.0 | +10.0 |" in text
+    assert "after - before +10.0 Ir per particle-step" in text
+    assert cg.largest([before, after], 1) == [("pair [plugin]", [75.0, 85.0], [10.0])]
+    assert "The 1 largest functions of before" in cg.markdown(["before", "after"], [before, after], rows, info,
+                                                              cg.largest([before, after], 1))
+    args = cg.parse_args(["a/x.so", "b/x.so", "--steps", "5", "20"])
+    assert args.labels == ["a/x.so", "b/x.so"] and args.steps == [5, 20]
+    for bad in [["x.so", "--labels", "a", "b"], ["x.so", "--steps", "30", "10"], ["x.so", "--vars", "nsteps=5"]]:
+        with pytest.raises(SystemExit):
+            cg.parse_args(bad)
