@@ -8,6 +8,17 @@
 //   predict   x  += dt v + dt^2/2 a,   v* = v + dt a,   q* = q + dt dq   (q = rho, e, S)
 //   evaluate  a*, dq* at the predicted state (pair sph/exlo)
 //   correct   v = v0 + dt/2 (a + a*),  q = q0 + dt/2 (dq + dq*), radial return on S
+// With "integrator staggered" the stress is advanced from the mid-step velocity instead
+// (two force evaluations per step, kick-drift-kick):
+//   kick, drift  v' = v + dt/2 a,   x += dt v'                          (initial_integrate)
+//   evaluate     L, drho, de at x, v' with the stress of the start      (pre_force)
+//   update       rho += dt drho,  S += dt dS(L) with the return map, e* = e + dt de
+//   evaluate     a, de' at x, v' with the updated stress                (pair sph/exlo)
+//   kick         v = v' + dt/2 a,  e = e0 + dt/2 (de + de')            (final_integrate)
+// For an undamped elastic wave this is the Stormer-Verlet map, whose amplitude neither
+// grows nor decays below omega dt = 2; the predictor-corrector grows by (omega dt)^4 / 8
+// per step (bench/integrator_growth.py), which only a viscosity that damps every
+// compression hides (doc/src/extremes.rst, "Energy of an undamped elastic flow").
 // The rates of the last evaluation are part of the per-atom state. A step therefore
 // depends only on what is stored, and a run split by write_restart/read_restart or
 // by several run commands continues exactly as an uninterrupted one. The fix is the
@@ -112,6 +123,8 @@ FixSPHExlo::FixSPHExlo(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "fix sph/exlo: xsph must be in [0,1], got {}", arg[iarg + 1]);
     } else if (key == "energy") {
       energy_on = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (key == "integrator") {
+      integrator = choice_arg(error, "fix sph/exlo", key, arg[iarg + 1], {"pc", "staggered"});
     } else {
       error->all(FLERR, "fix sph/exlo: unknown keyword {}", key);
     }
@@ -242,6 +255,22 @@ void FixSPHExlo::init()
     }
   guards->init(groupbit, energy_on != 0);
   atom_loops.set_threads(comm->nthreads);
+  // the friction of walls and contact reads the predicted velocity of the
+  // predictor-corrector, which the staggered integrator does not have
+  if (integrator == STAGGERED) {
+    if (forward_acceleration)
+      error->all(FLERR,
+                 "fix sph/exlo: integrator staggered does not support contact friction "
+                 "(pair keyword contact with friction > 0); use integrator pc");
+    for (auto *ifix : modify->get_fix_by_style("^wall/sph/exlo$")) {
+      const auto *mu = static_cast<double *>(ifix->extract("sph/exlo:friction", dim));
+      if (mu && *mu > 0.0)
+        error->all(FLERR,
+                   "fix sph/exlo: integrator staggered does not support the wall friction of "
+                   "fix {} (friction {}); use integrator pc",
+                   ifix->id, *mu);
+    }
+  }
   step_members.clear();
   for (auto *ifix : modify->get_fix_by_style("^wall/sph/exlo$")) {
     auto *member = static_cast<StepMember *>(ifix->extract("sph/exlo:step_member", dim));
@@ -352,6 +381,66 @@ void FixSPHExlo::setup_pre_force(int /*vflag*/)
 
 void FixSPHExlo::pre_force(int /*vflag*/)
 {
+  comm->forward_comm(this);
+  if (integrator == STAGGERED) staggered_stress_update();
+}
+
+/* ----------------------------------------------------------------------
+   integrator staggered: the rates at the drifted positions and the mid-step
+   velocity (an evaluation of the pair style of its own), the density, stress and
+   energy advanced with them, and the new state sent to the ghosts for the force
+   evaluation of the step. The forces of this evaluation are dropped: those of the
+   step come from the updated stress.
+------------------------------------------------------------------------- */
+
+void FixSPHExlo::staggered_stress_update()
+{
+  // the rates of the midpoint rule: the mid-step velocity at the mid-step positions
+  // x - dt/2 v' (ghosts alike: they carry v' since the forward communication)
+  double **x = atom->x;
+  double **v = atom->v;
+  const int nall = atom->nlocal + atom->nghost;
+  const double half_step = 0.5 * update->dt;
+  positions_end.resize(3 * static_cast<std::size_t>(nall));
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 3; k++) {
+      positions_end[3 * i + k] = x[i][k];
+      x[i][k] -= half_step * v[i][k];
+    }
+  force->pair->compute(0, 0);
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 3; k++) x[i][k] = positions_end[3 * i + k];
+  double **f = atom->f;
+  for (int i = 0; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const double dt = update->dt;
+  const double half_dt = 0.5 * dt;
+  std::atomic<bool> failed{false};
+  atom_loops.for_each(atom->nlocal, [&](int i) {
+    if (!(mask[i] & groupbit)) return;
+    double *s = state[i];
+    const Material &mat = material(type[i]);
+    const double *L = rates->vgrad[i];
+    s[State::DRHO] = rates->drho[i];
+    s[State::DENERGY] = rates->denergy[i];
+    for (int k = 0; k < 9; k++) s[State::VGRAD + k] = L[k];
+    for (int k = 0; k < 3; k++) s[State::XSPH + k] = rates->xsph[i][k];
+    s[State::STRAIN_RATE] = StressUpdate::equivalent_strain_rate(L);
+    s[State::RHO] = rates->rho_sum ? rates->rho_sum[i] : s[State::RHO_START] + dt * s[State::DRHO];
+    if (energy_on) s[State::ENERGY] = s[State::ENERGY_START] + dt * s[State::DENERGY];
+    // the rate at the start deviator: S = S0 + dt dS, i.e. both halves of the corrector
+    // with the same rate (return map, plastic strain, failure and EOS as there)
+    double dS[6];
+    StressUpdate::deviator_rate(mat, s, L, dS);
+    for (int k = 0; k < 6; k++) s[State::DS + k] = dS[k];
+    StressUpdate::correct(mat, s, dS, half_dt);
+    if (!state_finite(i)) failed.store(true, std::memory_order_relaxed);
+  });
+  if (failed)
+    for (int i = 0; i < atom->nlocal; i++)
+      if (mask[i] & groupbit) check_state(i, "stress update");
   comm->forward_comm(this);
 }
 
@@ -482,6 +571,7 @@ void FixSPHExlo::initial_integrate(int /*vflag*/)
   for (int k = 0; k < dim; k++)
     if (domain->boundary[k][0] == 1 || domain->boundary[k][1] == 1) fixed_boundary = true;
 
+  const bool staggered = integrator == STAGGERED;
   atom_threads = atom_loops.fewest_threads();    // of the step just completed
   atom_loops.clear();
   std::atomic<bool> failed{false};
@@ -495,7 +585,12 @@ void FixSPHExlo::initial_integrate(int /*vflag*/)
 
     for (int k = 0; k < dim; k++) {
       x[i][k] += dt * (v[i][k] + xsph_eps * s[State::XSPH + k]) + half_dt2 * s[State::ACC + k];
-      v[i][k] += dt * s[State::ACC + k];
+      v[i][k] += (staggered ? 0.5 * dt : dt) * s[State::ACC + k];
+    }
+    // staggered: density, energy and stress are advanced in pre_force
+    if (staggered) {
+      if (fixed_boundary && !inside_box(i)) failed.store(true, std::memory_order_relaxed);
+      return;
     }
     s[State::RHO] += dt * s[State::DRHO];
     if (energy_on) s[State::ENERGY] += dt * s[State::DENERGY];
@@ -527,18 +622,61 @@ void FixSPHExlo::final_integrate()
   const int nlocal = atom->nlocal;
   const int dim = domain->dimension;
   const double half_dt = 0.5 * update->dt;
-  const double *drho = rates->drho;
   const double *de = rates->denergy;
   double **L = rates->vgrad;
-  double **xsph = rates->xsph;
-  const double *rho_sum = rates->rho_sum;    // density by summation, else nullptr
+  const bool staggered = integrator == STAGGERED;
 
   std::atomic<bool> failed{false};
   atom_loops.for_each(nlocal, [&](int i) {
     if (!(mask[i] & groupbit)) return;
     double *s = state[i];
     const double inv_m = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
-    s[State::STRAIN_RATE] = StressUpdate::equivalent_strain_rate(L[i]);
+    if (staggered) {
+      // the second half kick; the energy with the mean of the rates before and after
+      // the stress update (the stress power of the mean stress)
+      for (int k = 0; k < dim; k++) {
+        const double a_new = f[i][k] * inv_m;
+        v[i][k] += half_dt * a_new;
+        s[State::ACC + k] = a_new;
+      }
+      if (energy_on) {
+        s[State::ENERGY] = s[State::ENERGY_START] + half_dt * (s[State::DENERGY] + de[i]);
+        s[State::DENERGY] = 0.5 * (s[State::DENERGY] + de[i]);
+        StressUpdate::equation_of_state(material(type[i]), s);
+      }
+    } else {
+      s[State::STRAIN_RATE] = StressUpdate::equivalent_strain_rate(L[i]);
+      correct_state(i, inv_m);
+    }
+    for (int k = 0; k < 3; k++) s[State::V_END + k] = v[i][k];
+    s[State::RHO_END] = s[State::RHO];
+    s[State::ENERGY_END] = s[State::ENERGY];
+    domain->unmap(atom->x[i], atom->image[i], &s[State::X_END]);
+    if (!state_finite(i)) failed.store(true, std::memory_order_relaxed);
+  });
+  if (failed)
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) check_state(i, "corrector");
+}
+
+/* ----------------------------------------------------------------------
+   the corrector of the predictor-corrector for atom i
+------------------------------------------------------------------------- */
+
+void FixSPHExlo::correct_state(int i, double inv_m)
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const int dim = domain->dimension;
+  const double half_dt = 0.5 * update->dt;
+  const double *drho = rates->drho;
+  const double *de = rates->denergy;
+  double **L = rates->vgrad;
+  double **xsph = rates->xsph;
+  const double *rho_sum = rates->rho_sum;    // density by summation, else nullptr
+  double *s = state[i];
+  {
     for (int k = 0; k < dim; k++) {
       const double a_new = f[i][k] * inv_m;
       v[i][k] = s[State::V_START + k] + half_dt * (s[State::ACC + k] + a_new);
@@ -560,15 +698,7 @@ void FixSPHExlo::final_integrate()
     double dS[6];
     StressUpdate::deviator_rate(mat, s, L[i], dS);
     StressUpdate::correct(mat, s, dS, half_dt);
-    for (int k = 0; k < 3; k++) s[State::V_END + k] = v[i][k];
-    s[State::RHO_END] = s[State::RHO];
-    s[State::ENERGY_END] = s[State::ENERGY];
-    domain->unmap(atom->x[i], atom->image[i], &s[State::X_END]);
-    if (!state_finite(i)) failed.store(true, std::memory_order_relaxed);
-  });
-  if (failed)
-    for (int i = 0; i < nlocal; i++)
-      if (mask[i] & groupbit) check_state(i, "corrector");
+  }
 }
 
 /* ----------------------------------------------------------------------

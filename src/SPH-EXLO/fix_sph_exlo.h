@@ -86,8 +86,16 @@ class FixSPHExlo : public Fix {
   int dt_initialized;       // 1 once the first adaptive step was chosen (restart)
   double xsph_eps;          // XSPH factor epsilon, 0 = off
   int energy_on;            // 0: the energy equation is not integrated
-  double contact_heat;      // this rank's share of the heat of contact friction (pair
-                            // keyword contact); rank 0 holds what a restart file brought
+  // integrator pc (default): the predictor-corrector with one force evaluation per step;
+  // integrator staggered: kick-drift-kick with the stress, density and energy advanced
+  // from the mid-step velocity between two evaluations (see the top of the .cpp file)
+  enum { PREDICTOR_CORRECTOR, STAGGERED };
+  int integrator = PREDICTOR_CORRECTOR;
+  void staggered_stress_update();
+  std::vector<double> positions_end;    // x at the end of the step during the mid-step rates
+  void correct_state(int i, double inv_m);
+  double contact_heat;    // this rank's share of the heat of contact friction (pair
+                          // keyword contact); rank 0 holds what a restart file brought
   // the styles whose end of step runs inside this fix's (the walls), found in init()
   std::vector<SPHExlo_NS::StepMember *> step_members;
   // kinetic, internal and contact energy and contact heat, reduced once per output step

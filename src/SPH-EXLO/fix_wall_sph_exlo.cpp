@@ -452,6 +452,8 @@ void *FixWallSPHExlo::extract(const char *name, int &dim)
   if (strcmp(name, "sph/exlo:mirror_planes") == 0) return static_cast<MirrorSource *>(this);
   // the end of step that fix sph/exlo runs inside its own, with the work on the walls
   if (strcmp(name, "sph/exlo:step_member") == 0) return static_cast<StepMember *>(this);
+  // the Coulomb coefficient, which fix sph/exlo's staggered integrator does not support
+  if (strcmp(name, "sph/exlo:friction") == 0) return &friction;
   // slip no feeds energy into the material (doc page): the watchdog cannot balance it
   if (strcmp(name, "sph/exlo:energy_consistent") == 0) {
     energy_consistent = noslip ? 0 : 1;
