@@ -34,8 +34,8 @@ def energy(lmp):
 
 def test_staggered_integrator_does_not_amplify_an_undamped_elastic_flow(lmp):
     """1000 steps without viscosity. The staggered integrator keeps the total energy within
-    0.2 % (measured +0.13 %: the round-off of the map and the hypoelastic law over large
-    strains); the predictor-corrector gains more than 10 % (measured +24 %, a growth of
+    0.2 % (measured +0.11 %: the round-off of the map and the hypoelastic law over large
+    strains); the predictor-corrector gains more than 10 % (measured +18 %, a growth of
     order (omega dt)^4 per step), which its own watchdog, switched off here, would stop."""
     free_block(lmp, "staggered")
     e0 = energy(lmp)
