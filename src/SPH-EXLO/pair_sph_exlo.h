@@ -134,6 +134,14 @@ class PairSPHExlo : public Pair {
   // the state the fix forwarded; found once per evaluation, so that density summation,
   // the moment matrices and the force loop form the same pairs with images
   std::vector<std::vector<char>> wall_holds;
+  // the pairs with the images of a wall in the order of the serial loop, and per atom
+  // (first index into mirror_slot) the positions in that order of its own pairs
+  struct MirrorPair {
+    int i, j;
+  };
+  std::vector<MirrorPair> mirror_order;
+  std::vector<int> mirror_first, mirror_slot;
+  std::vector<double> mirror_force;
   void find_holds();
 
   int term_flags() const;

@@ -456,9 +456,43 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
   for (std::size_t w = 0; w < walls.size(); w++) {
     const MirrorPlane &wall = walls[w];
     const std::vector<char> &held = wall_holds[w];
-    // the image of particle j, as seen by particle i: formed when the wall holds both
-    auto interact = [&](int i, int j) {
-      if (!held[i] || !held[j]) return;
+    // the pairs (i, image of j) in the order of the serial loop over the half list,
+    // then grouped by i with that order kept: each thread takes whole atoms i and adds
+    // their terms in the same order as one thread, so the sums do not depend on the
+    // number of threads
+    mirror_order.clear();
+    auto record = [&](int i, int j) {
+      if (held[i] && held[j]) mirror_order.push_back({i, j});
+    };
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      if (wall.distance(x[i]) >= support) continue;
+      record(i, i);
+      const int *jlist = firstneigh[i];
+      // the mirror of j belongs to j's body: the same-body rule applies to it
+      const int jnum = same_body ? same_body[i] : numneigh[i];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (wall.distance(x[j]) >= support) continue;
+        record(i, j);
+        if (newton_pair || j < nlocal) record(j, i);
+      }
+    }
+    const int npairs = static_cast<int>(mirror_order.size());
+    const int nall = atom->nlocal + atom->nghost;
+    mirror_first.assign(nall + 1, 0);
+    for (const auto &pair : mirror_order) mirror_first[pair.i + 1]++;
+    for (int k = 0; k < nall; k++) mirror_first[k + 1] += mirror_first[k];
+    mirror_slot.resize(npairs);
+    {
+      std::vector<int> next(mirror_first.begin(), mirror_first.end() - 1);
+      for (int n = 0; n < npairs; n++) mirror_slot[next[mirror_order[n].i]++] = n;
+    }
+    // the force of each pair on the wall, summed after the threads in the serial order
+    mirror_force.assign(3 * static_cast<std::size_t>(npairs), 0.0);
+
+    // the image of particle j, as seen by particle i (formed: the wall holds both)
+    auto interact = [&](int i, int j, double *fwall) {
       double xm[3];
       wall.mirror_position(x[j], xm);
       const double del[3] = {x[i][0] - xm[0], x[i][1] - xm[1], x[i][2] - xm[2]};
@@ -486,7 +520,8 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
       const double mm = mi * mj;
       const double fm[3] = {mm * r.acc[0], mm * r.acc[1], mm * r.acc[2]};
       for (int d = 0; d < 3; d++) f[i][d] += fm[d];
-      wall.tally(i, fm);
+      for (int d = 0; d < 3; d++) fwall[d] = fm[d];
+      if (wall.normal_force) wall.normal_force[i] += wall.side * fm[wall.axis];
       drho[i] += mj * r.vdotg;
       denergy[i] += mj * r.ework;
       if (T::STRENGTH) subtract_outer<3>(vgrad[i], T::AVERAGE ? mj / density[j] : mj, r.dv, r.g);
@@ -496,20 +531,15 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
       if (T::XSPH)
         for (int d = 0; d < 3; d++) xsph[i][d] -= mj * r.wx * r.dv[d];
     };
-
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      if (wall.distance(x[i]) >= support) continue;
-      interact(i, i);
-      const int *jlist = firstneigh[i];
-      // the mirror of j belongs to j's body: the same-body rule applies to it
-      const int jnum = same_body ? same_body[i] : numneigh[i];
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (wall.distance(x[j]) >= support) continue;
-        interact(i, j);
-        if (newton_pair || j < nlocal) interact(j, i);
+    atom_loops.for_each(nall, [&](int i) {
+      for (int k = mirror_first[i]; k < mirror_first[i + 1]; k++) {
+        const int n = mirror_slot[k];
+        interact(i, mirror_order[n].j, &mirror_force[3 * static_cast<std::size_t>(n)]);
       }
-    }
+    });
+    // the reaction on the wall, pair by pair in the serial order (MirrorPlane::tally)
+    for (int n = 0; n < npairs; n++)
+      for (int d = 0; d < 3; d++)
+        wall.force[d] -= mirror_force[3 * static_cast<std::size_t>(n) + d];
   }
 }
