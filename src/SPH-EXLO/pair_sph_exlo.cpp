@@ -660,6 +660,42 @@ void PairSPHExlo::find_holds()
   }
 }
 
+/* ----------------------------------------------------------------------
+   the pairs (i, image of j) that a wall forms, in the order of the serial loop
+   over the half neighbour list: the self-image of each i near the wall, then
+   its neighbours j near the wall, as (i, j) and (j, i); formed only when the
+   wall holds both (sph_exlo_mirror.h). A mirror of j is within reach of i only
+   if j itself is, so the neighbour list supplies every pair.
+------------------------------------------------------------------------- */
+
+void PairSPHExlo::image_pairs_in_order(const MirrorPlane &wall, const std::vector<char> &held,
+                                       std::vector<MirrorPair> &pairs) const
+{
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double support = kern.support();
+  pairs.clear();
+  auto record = [&](int i, int j) {
+    if (held[i] && held[j]) pairs.push_back({i, j});
+  };
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (wall.distance(x[i]) >= support) continue;
+    record(i, i);
+    const int *jlist = firstneigh[i];
+    // the mirror of j belongs to j's body: the same-body rule applies to it
+    const int jnum = same_body ? same_body[i] : numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (wall.distance(x[j]) >= support) continue;
+      record(i, j);
+      if (newton_pair || j < nlocal) record(j, i);
+    }
+  }
+}
+
 // a bound of the spectral norm of a 3x3 matrix, sqrt(|K|_1 |K|_inf) >= |K|_2, exact for
 // a diagonal one
 double PairSPHExlo::correction_norm(const double *K)
@@ -717,25 +753,13 @@ void PairSPHExlo::correction_matrices()
     const MirrorPlane &wall = walls[w];
     const std::vector<char> &held = wall_holds[w];
     auto image = [&](int i, int j) {
-      if (!held[i] || !held[j]) return;
       double xm[3];
       wall.mirror_position(x[j], xm);
       const double del[3] = {x[i][0] - xm[0], x[i][1] - xm[1], x[i][2] - xm[2]};
       moment(kmat[i], mass_of(j), del);
     };
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      if (wall.distance(x[i]) >= support) continue;
-      image(i, i);
-      const int *jlist = firstneigh[i];
-      const int jnum = same_body ? same_body[i] : numneigh[i];
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (wall.distance(x[j]) >= support) continue;
-        image(i, j);
-        if (newton_pair || j < nlocal) image(j, i);
-      }
-    }
+    image_pairs_in_order(wall, held, mirror_order);
+    for (const auto &pair : mirror_order) image(pair.i, pair.j);
   }
   comm_stage = STAGE_MOMENT;
   if (newton_pair) comm->reverse_comm(this, 9);

@@ -140,6 +140,8 @@ class PairSPHExlo : public Pair {
     int i, j;
   };
   std::vector<MirrorPair> mirror_order;
+  void image_pairs_in_order(const SPHExlo_NS::MirrorPlane &wall, const std::vector<char> &held,
+                            std::vector<MirrorPair> &pairs) const;
   std::vector<int> mirror_first, mirror_slot;
   std::vector<double> mirror_force;
   void find_holds();

@@ -446,12 +446,8 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
   double **f = atom->f;
   const int *type = atom->type;
   const int ntp1 = atom->ntypes + 1;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
   const double support = kern.support();
   const double cutoff_sq = support * support;
-
-  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
 
   for (std::size_t w = 0; w < walls.size(); w++) {
     const MirrorPlane &wall = walls[w];
@@ -460,24 +456,7 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
     // then grouped by i with that order kept: each thread takes whole atoms i and adds
     // their terms in the same order as one thread, so the sums do not depend on the
     // number of threads
-    mirror_order.clear();
-    auto record = [&](int i, int j) {
-      if (held[i] && held[j]) mirror_order.push_back({i, j});
-    };
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      if (wall.distance(x[i]) >= support) continue;
-      record(i, i);
-      const int *jlist = firstneigh[i];
-      // the mirror of j belongs to j's body: the same-body rule applies to it
-      const int jnum = same_body ? same_body[i] : numneigh[i];
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (wall.distance(x[j]) >= support) continue;
-        record(i, j);
-        if (newton_pair || j < nlocal) record(j, i);
-      }
-    }
+    image_pairs_in_order(wall, held, mirror_order);
     const int npairs = static_cast<int>(mirror_order.size());
     const int nall = atom->nlocal + atom->nghost;
     mirror_first.assign(nall + 1, 0);
