@@ -443,7 +443,6 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
   using T = TermSet<TERMS>;
   double **x = atom->x;
   double **v = atom->v;
-  double **f = atom->f;
   const int *type = atom->type;
   const int ntp1 = atom->ntypes + 1;
   const double support = kern.support();
@@ -495,20 +494,12 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
       const double art = art_epsilon > 0.0 ? inv_w_spacing[type[i] * ntp1 + type[j]] : 0.0;
       pair_interaction<Cartesian, TERMS, Viscosity, K>(kern, visc, side<true>(i), b, del, rsq, 1.0,
                                                        art, art_power, r);
-      const double mi = mass_of(i), mj = mass_of(j);
-      const double mm = mi * mj;
-      const double fm[3] = {mm * r.acc[0], mm * r.acc[1], mm * r.acc[2]};
-      for (int d = 0; d < 3; d++) f[i][d] += fm[d];
-      for (int d = 0; d < 3; d++) fwall[d] = fm[d];
-      if (wall.normal_force) wall.normal_force[i] += wall.side * fm[wall.axis];
-      drho[i] += mj * r.vdotg;
-      denergy[i] += mj * r.ework;
-      if (T::STRENGTH) subtract_outer<3>(vgrad[i], T::AVERAGE ? mj / density[j] : mj, r.dv, r.g);
-      if (r.compression > mu_max[i]) mu_max[i] = r.compression;
-      support_count[i] += 1.0;
-      if (T::CORRECTION) subtract_outer<3>(kmat[i], mj, del, r.g);
-      if (T::XSPH)
-        for (int d = 0; d < 3; d++) xsph[i][d] -= mj * r.wx * r.dv[d];
+      // the accumulation of the real pairs, the image's share left out
+      const double mj = mass_of(j);
+      PairAccumulator<TERMS> acc(mass_of(i), 0.0, mu_max[i]);
+      acc.add_to_i(mj, T::AVERAGE ? mj / density[j] : mj, del, r, fwall);
+      acc.finish(own_sums(i));
+      if (wall.normal_force) wall.normal_force[i] += wall.side * fwall[wall.axis];
     };
     atom_loops.for_each(nall, [&](int i) {
       for (int k = mirror_first[i]; k < mirror_first[i + 1]; k++) {

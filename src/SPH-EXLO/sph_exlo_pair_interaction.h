@@ -262,20 +262,19 @@ template <int TERMS> struct PairAccumulator {
   {
   }
 
-  // the pair with j (mass mj, weight lwj in L_i); j gets its share only with to_j. The
-  // force on i is returned in fi (for a per-pair tally).
-  inline void add(const AtomSums &j, bool to_j, double mj, double lwj, const double *del,
-                  const PairRates &r, double *fi)
+  // what the pair with j (mass mj, weight lwj in L_i) adds to i alone: the pairs with
+  // the images of a wall, whose image receives nothing. The force on i is returned in fi.
+  inline void add_to_i(double mj, double lwj, const double *del, const PairRates &r, double *fi)
   {
     count += 1.0;
-    *j.count += 1.0;
     if (r.compression > mu) mu = r.compression;
-    if (r.compression > *j.mu) *j.mu = r.compression;
     const double mm = mi * mj;
-    const double fx = mm * r.acc[0], fy = mm * r.acc[1], fz = mm * r.acc[2];
-    f[0] += fx;
-    f[1] += fy;
-    f[2] += fz;
+    fi[0] = mm * r.acc[0];
+    fi[1] = mm * r.acc[1];
+    fi[2] = mm * r.acc[2];
+    f[0] += fi[0];
+    f[1] += fi[1];
+    f[2] += fi[2];
     drho += mj * r.vdotg;
     de += mj * r.ework;
     // (v_j - v_i) x grad_i W weighted by the neighbour, and (x_j - x_i) x grad_i W, the
@@ -284,6 +283,17 @@ template <int TERMS> struct PairAccumulator {
     if (T::CORRECTION) subtract_outer<3>(M, mj, del, r.g);
     if (T::XSPH)
       for (int k = 0; k < 3; k++) xs[k] -= mj * r.wx * r.dv[k];
+  }
+
+  // the pair with j (mass mj, weight lwj in L_i); j gets its share only with to_j. The
+  // force on i is returned in fi (for a per-pair tally).
+  inline void add(const AtomSums &j, bool to_j, double mj, double lwj, const double *del,
+                  const PairRates &r, double *fi)
+  {
+    add_to_i(mj, lwj, del, r, fi);
+    *j.count += 1.0;
+    if (r.compression > *j.mu) *j.mu = r.compression;
+    const double fx = fi[0], fy = fi[1], fz = fi[2];
     if (to_j) {
       // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
       j.f[0] -= fx;
@@ -296,9 +306,6 @@ template <int TERMS> struct PairAccumulator {
       if (T::XSPH)
         for (int k = 0; k < 3; k++) j.xsph[k] += mi * r.wx * r.dv[k];
     }
-    fi[0] = fx;
-    fi[1] = fy;
-    fi[2] = fz;
   }
 
   // the sums of i added to its own
