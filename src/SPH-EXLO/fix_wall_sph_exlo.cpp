@@ -361,6 +361,7 @@ int FixWallSPHExlo::check_crossing(bool reflect)
   const int *mask = atom->mask;
   const double shift = velocity * (current_time() - start_time);
   int local = 0;
+  reflected_first = 0;    // (the warning names one of this step's, or none)
   for (std::size_t n = 0; n < walls.size(); n++) {
     const Wall &w = walls[n];
     const double plane = w.origin + shift;

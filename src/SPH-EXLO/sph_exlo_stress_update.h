@@ -5,8 +5,8 @@
    stress, on one row of the per-atom state (sph_exlo_state.h), for the material of the
    particle: the EOS with the damage pressure clip, the Jaumann-rate Hooke law, the
    return map of the strength model (perfect plasticity, Johnson-Cook) and failure.
-   fix sph/exlo calls it at the predictor and the corrector of its integrator and
-   nowhere else; the pair style and compute sph/exlo/atom read what it stored.
+   fix sph/exlo calls it at the predictor and the corrector of its integrator (and
+   at the mid-step stress update of integrator staggered) and nowhere else; the pair style and compute sph/exlo/atom read what it stored.
 ------------------------------------------------------------------------- */
 
 #ifndef SPH_EXLO_STRESS_UPDATE_H

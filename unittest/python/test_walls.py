@@ -358,20 +358,9 @@ def test_density_summation_sees_the_images_the_forces_see(lmp):
     motion) the two must have the same summed density (bound 1e-12 relative: the block is
     symmetric). An image kept in the summation alone gives the lowest layer the density
     of the interior, 26 % above that of the top."""
-    for command in [
-        "units si", "dimension 3", "boundary p p s", "atom_style atomic",
-        "atom_modify map array", "lattice sc 1.0e-3 origin 0.5 0.5 0.5",
-        "region box block 0 6 0 6 0 30", "create_box 1 box",
-        "region blk block 0 6 0 6 0 10", "create_atoms 1 region blk",
-        "mass 1 7.85e-6", "neighbor 2.0e-4 bin",
-        "fix state all property/atom d_sph_rho", "set group all d_sph_rho 7700.0",
-        "pair_style sph/exlo 1.2e-3 density summation",
-        f"pair_coeff * * {IRON} ArmcoIronElastic",
-        "fix int all sph/exlo cfl 0.3", "fix w all wall/sph/exlo zlo 0.0",
-        "velocity all set 0 0 1.0 units box",
-        "compute s all sph/exlo/atom rho",
-        "run 0",
-    ]:
+    block_on_wall(lmp, -1.0, pair_options="density summation")
+    for command in ["fix state all property/atom d_sph_rho", "set group all d_sph_rho 7700.0",
+                    "compute s all sph/exlo/atom rho", "run 0"]:
         lmp.command(command)
     n = lmp.extract_setting("nlocal")
     z = lmp.numpy.extract_atom("x")[:n, 2]
