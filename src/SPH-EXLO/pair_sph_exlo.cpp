@@ -70,10 +70,6 @@ static const char cite_sphexlo[] =
     " pages = {67--75}\n"
     "}\n\n";
 
-// reverse communication: drho, de, L(9), mu_max, xsph(3), count, then M(9) with the
-// gradient correction and the per-atom sum of a derived style (the hoop factor of rz)
-static constexpr int COMM_REVERSE_BASE = 16;
-
 /* ---------------------------------------------------------------------- */
 
 PairSPHExlo::PairSPHExlo(LAMMPS *lmp) :
@@ -91,8 +87,8 @@ PairSPHExlo::PairSPHExlo(LAMMPS *lmp) :
   restartinfo = 0;    // like other file-based styles: re-issue pair_style/pair_coeff
   one_coeff = 1;
   manybody_flag = 1;
-  comm_forward = 9;    // the summed density, or the gradient correction K
-  comm_reverse = COMM_REVERSE_BASE + 9 + 1;
+  comm_forward = 9;                      // the summed density, or the gradient correction K
+  comm_reverse = max_reverse_width();    // the summed fields (sph_exlo_pair_sums.h)
   if (lmp->citeme) lmp->citeme->add(cite_sphexlo);
 }
 
@@ -263,7 +259,7 @@ void PairSPHExlo::settings(int narg, char **arg)
   }
   if (correction == CORRECT_CONSERVATIVE && density_summation)
     error->all(FLERR, "pair_style sph/exlo: correction conservative needs density continuity");
-  if (correction && momentum_form == AVERAGE)
+  if (!term_options_allowed(term_options()))
     error->all(FLERR, "pair_style sph/exlo: correction {} needs momentum symmetric",
                correction == CORRECT_FULL
                    ? "full"
@@ -469,6 +465,7 @@ void PairSPHExlo::grow_work_arrays()
 void PairSPHExlo::begin_evaluation()
 {
   grow_work_arrays();
+  bind_sums();
   atom_loops.set_threads(loop_threads());
   atom_loops.clear();
   state = fix_state->array_atom;
@@ -524,7 +521,9 @@ void PairSPHExlo::compute(int eflag, int vflag)
       for (int k = 0; k < 3; k++) sigma_rho2[i][k] -= p_rho2[i];
     });
 
-  evaluate_pairs(term_flags());
+  const int flags = term_flags();
+  evaluation_sums = sum_layout(false, flags);
+  evaluate_pairs(flags);
   if (contact) {
     contact->compute(list, support_count, state, denergy);
     rates.contact_frequency = contact->frequency();
@@ -544,16 +543,18 @@ void PairSPHExlo::compute(int eflag, int vflag)
 
 int PairSPHExlo::term_flags() const
 {
-  int flags = 0;
-  if (art_epsilon > 0.0) flags |= TERM_ART_STRESS;
-  // L is needed: for the deviator, the correction, and the viscosity models that
-  // reconstruct the velocity from it (also of materials without strength)
-  if (any_strength || correction || needs_gradient(viscosity)) flags |= TERM_STRENGTH;
-  if (sums_moment()) flags |= TERM_CORRECTION;
-  if (correction == CORRECT_CONSERVATIVE) flags |= TERM_KGRAD | TERM_STRENGTH;
-  if (xsph_on) flags |= TERM_XSPH;
-  if (momentum_form == AVERAGE) flags |= TERM_AVERAGE | TERM_STRENGTH;
-  return flags;
+  return term_set(term_options());
+}
+
+TermOptions PairSPHExlo::term_options() const
+{
+  // L is needed for the deviator and for the viscosity models that reconstruct the
+  // velocity from it (also of materials without strength)
+  const int corrected = sums_moment()
+      ? TERMS_MOMENT
+      : (correction == CORRECT_CONSERVATIVE ? TERMS_CONSERVATIVE : TERMS_UNCORRECTED);
+  return {art_epsilon > 0.0, any_strength || needs_gradient(viscosity), xsph_on,
+          momentum_form == AVERAGE, corrected};
 }
 
 /* ----------------------------------------------------------------------
@@ -574,11 +575,37 @@ void PairSPHExlo::start_sums(int i)
     pressure[i] = s[State::PRESSURE];
     csound[i] = s[State::SOUND_SPEED];
   }
-  drho[i] = denergy[i] = mu_max[i] = support_count[i] = 0.0;
-  for (int k = 0; k < 9; k++) vgrad[i][k] = 0.0;
-  for (int k = 0; k < 3; k++) xsph[i][k] = 0.0;
-  if (correction)
-    for (int k = 0; k < 9; k++) kmat[i][k] = 0.0;
+  zero_sums(i);
+}
+
+// every summed field with storage set to zero for atom i (the force: by LAMMPS)
+void PairSPHExlo::zero_sums(int i)
+{
+  for_each_field([&](auto f) SPH_EXLO_LAMBDA_INLINE {
+    constexpr int F = decltype(f)::value;
+    constexpr int width = SUM_TABLE[F].width;
+    if (F == SUM_FORCE || !sum_storage[F]) return;
+    double *row = sum_storage[F] + static_cast<size_t>(i) * width;
+    for (int k = 0; k < width; k++) row[k] = 0.0;
+  });
+}
+
+// the storage of each summed field: the force of LAMMPS and the work arrays (rows of
+// the field's width, contiguous as memory->create makes them)
+void PairSPHExlo::bind_sums()
+{
+  auto rows = [](double **array) {
+    return array ? array[0] : nullptr;
+  };
+  for (auto &storage : sum_storage) storage = nullptr;
+  sum_storage[SUM_FORCE] = rows(atom->f);
+  sum_storage[SUM_DRHO] = drho;
+  sum_storage[SUM_DE] = denergy;
+  sum_storage[SUM_COUNT] = support_count;
+  sum_storage[SUM_MU] = mu_max;
+  sum_storage[SUM_VGRAD] = rows(vgrad);
+  sum_storage[SUM_XSPH] = rows(xsph);
+  sum_storage[SUM_KMAT] = rows(kmat);
 }
 
 double PairSPHExlo::mass_of(int i) const
@@ -1035,17 +1062,14 @@ int PairSPHExlo::pack_reverse_comm(int n, int first, double *buf)
       for (int k = 0; k < 9; k++) buf[m++] = kmat[i][k];
     return m;
   }
-  for (int i = first; i < last; i++) {
-    buf[m++] = drho[i];
-    buf[m++] = denergy[i];
-    for (int k = 0; k < 9; k++) buf[m++] = vgrad[i][k];
-    buf[m++] = mu_max[i];
-    for (int k = 0; k < 3; k++) buf[m++] = xsph[i][k];
-    buf[m++] = support_count[i];
-    if (sums_moment())
-      for (int k = 0; k < 9; k++) buf[m++] = kmat[i][k];
-    if (style_sum) buf[m++] = style_sum[i];
-  }
+  // the fields this evaluation sums, in the order of the table
+  for (int i = first; i < last; i++)
+    for (int f = 0; f < SUM_FIELDS; f++) {
+      if (!SUM_TABLE[f].reverse || evaluation_sums.offset[f] < 0) continue;
+      const int width = SUM_TABLE[f].width;
+      const double *row = sum_storage[f] + static_cast<size_t>(i) * width;
+      for (int k = 0; k < width; k++) buf[m++] = row[k];
+    }
   return m;
 }
 
@@ -1061,24 +1085,18 @@ void PairSPHExlo::unpack_reverse_comm(int n, int *list, double *buf)
       for (int k = 0; k < 9; k++) kmat[list[i]][k] += buf[m++];
     return;
   }
-  for (int i = 0; i < n; i++) {
-    const int j = list[i];
-    drho[j] += buf[m++];
-    denergy[j] += buf[m++];
-    for (int k = 0; k < 9; k++) vgrad[j][k] += buf[m++];
-    const double mu = buf[m++];
-    if (mu > mu_max[j]) mu_max[j] = mu;
-    for (int k = 0; k < 3; k++) xsph[j][k] += buf[m++];
-    support_count[j] += buf[m++];
-    if (sums_moment())
-      for (int k = 0; k < 9; k++) kmat[j][k] += buf[m++];
-    if (style_sum) style_sum[j] += buf[m++];
-  }
+  for (int i = 0; i < n; i++)
+    for (int f = 0; f < SUM_FIELDS; f++) {
+      if (!SUM_TABLE[f].reverse || evaluation_sums.offset[f] < 0) continue;
+      const int width = SUM_TABLE[f].width;
+      combine_field(f, sum_storage[f] + static_cast<size_t>(list[i]) * width, buf + m);
+      m += width;
+    }
 }
 
 int PairSPHExlo::reverse_size() const
 {
-  return COMM_REVERSE_BASE + (sums_moment() ? 9 : 0) + (style_sum ? 1 : 0);
+  return evaluation_sums.reverse;
 }
 
 /* ---------------------------------------------------------------------- */

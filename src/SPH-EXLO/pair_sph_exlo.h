@@ -20,6 +20,7 @@ PairStyle(sph/exlo,PairSPHExlo);
 #include "sph_exlo_pair_block.h"
 #include "sph_exlo_pair_interaction.h"
 #include "sph_exlo_pair_pack.h"
+#include "sph_exlo_pair_sums.h"
 #include "sph_exlo_threads.h"
 #include "sph_exlo_viscosity.h"
 
@@ -109,14 +110,19 @@ class PairSPHExlo : public Pair {
   int correction;
   double **kmat;    // moment matrix sum_j m_j (x_j - x_i) x grad W per atom
   enum { ISOLATED_ERROR, ISOLATED_FREE };
-  int isolated_policy;            // what a particle without any neighbour in its support does
-  double *support_count;          // interactions within the kernel support per atom
-  double *style_sum = nullptr;    // a per-atom sum of a derived style, summed over ranks
+  int isolated_policy;      // what a particle without any neighbour in its support does
+  double *support_count;    // interactions within the kernel support per atom
+  // the storage of each summed field (sph_exlo_pair_sums.h): rows of its width, nullptr
+  // where it has none; bound before every evaluation (atom->f may have moved)
+  double *sum_storage[SPHExlo_NS::SUM_FIELDS] = {};
+  virtual void bind_sums();
+  // the fields the loops of this evaluation sum, for the reverse communication
+  SPHExlo_NS::SumLayout evaluation_sums;
 
   // the pair loop: vector (packed records and blocks of neighbours, on the threads of the
   // rank, comm->nthreads as package omp sets it) or the scalar reference (one thread)
   int vector_loop;
-  SPHExlo_NS::PairSumLayout sum_layout;
+  SPHExlo_NS::SumLayout record_layout;               // of the per-thread sum records
   SPHExlo_NS::RecordArray pair_pack;                 // per atom: what the loop reads
   SPHExlo_NS::PairAccumulators accumulators;         // per thread and atom: what it sums
   std::vector<SPHExlo_NS::NeighbourBlock> blocks;    // one per thread
@@ -147,11 +153,13 @@ class PairSPHExlo : public Pair {
   void find_holds();
 
   int term_flags() const;
+  SPHExlo_NS::TermOptions term_options() const;
   int reverse_size() const;
   double mass_of(int i) const;
 
   void begin_evaluation();
   void start_sums(int i);    // density, pressure, sound speed and zeroed sums of atom i
+  void zero_sums(int i);
   template <bool SPLIT> SPHExlo_NS::PairSide side(int i) const;
   void evaluate_pairs(int flags);    // the loops, in pair_sph_exlo_loops.cpp
   template <SPHExlo_NS::KernelType K> void dispatch_pairs(int flags);
@@ -168,7 +176,18 @@ class PairSPHExlo : public Pair {
                          SPHExlo_NS::NeighbourBlock &block,
                          const SPHExlo_NS::RecordArray &sums) const;
   void reduce_sums(int nthreads, int first, int last);
-  SPHExlo_NS::AtomSums own_sums(int i) const;
+  // the sums of atom i in the storage of the pair style
+  SPH_EXLO_PAIR_INLINE SPHExlo_NS::AtomSums own_sums(int i) const
+  {
+    SPHExlo_NS::AtomSums sums;
+    SPHExlo_NS::for_each_field([&](auto f) SPH_EXLO_LAMBDA_INLINE {
+      constexpr int F = decltype(f)::value;
+      double *storage = sum_storage[F];
+      sums.at[F] = storage ? storage + static_cast<size_t>(i) * SPHExlo_NS::SUM_TABLE[F].width
+                           : nullptr;
+    });
+    return sums;
+  }
   template <SPHExlo_NS::KernelType K, int TERMS, class Viscosity>
   void mirror_pairs(const Viscosity &);
   double viscous_signal_of(double c, double mu) const;

@@ -20,6 +20,7 @@
 #include "sph_exlo_pair_block.h"
 #include "sph_exlo_pair_interaction.h"
 #include "sph_exlo_pair_pack.h"
+#include "sph_exlo_pair_sums.h"
 #include "sph_exlo_state.h"
 #include "sph_exlo_tensor.h"
 
@@ -45,12 +46,6 @@ void PairSPHExlo::evaluate_pairs(int flags)
   });
 }
 
-// every combination of terms a run can ask for: correction needs the velocity gradient
-// and the symmetric form; the average form always sums the velocity gradient
-// (correction conservative: the corrected kernel gradient, with the velocity gradient)
-static constexpr int TERM_SETS[] = {0,  1,  2,  3,  4,  5,  6,  7,  10, 11,
-                                    14, 15, 18, 19, 22, 23, 66, 67, 70, 71};
-
 // f(integral_constant<I>) for I = 0, 1, ... until one returns true
 template <class F, int... I> static bool any_index(F &&f, std::integer_sequence<int, I...>)
 {
@@ -60,7 +55,7 @@ template <class F, int... I> static bool any_index(F &&f, std::integer_sequence<
 template <KernelType K> void PairSPHExlo::dispatch_pairs(int flags)
 {
   auto run = [&](auto index) {
-    constexpr int T = TERM_SETS[decltype(index)::value];
+    constexpr int T = TERM_SETS.set[decltype(index)::value];
     if (flags != T) return false;
     std::visit(
         [&](const auto &visc) {
@@ -70,7 +65,8 @@ template <KernelType K> void PairSPHExlo::dispatch_pairs(int flags)
         viscosity);
     return true;
   };
-  const bool done = any_index(run, std::make_integer_sequence<int, std::size(TERM_SETS)>());
+  // every term set term_flags() gives is in TERM_SETS (sph_exlo_pair_interaction.h)
+  const bool done = any_index(run, std::make_integer_sequence<int, TERM_SETS.count>());
   if (!done) error->all(FLERR, "pair_style sph/exlo: no pair loop for the term set {}", flags);
 }
 
@@ -153,9 +149,9 @@ void PairSPHExlo::real_pairs(const Viscosity &visc)
     loops_run[1] += 1.0;
     last_loop_threads = nthreads;
     using P = PackedRecord<Viscosity::NEEDS_GRADIENT, T::ART>;
-    sum_layout = PairSumLayout(T::STRENGTH, T::XSPH, T::CORRECTION);
+    record_layout = sum_layout(false, TERMS);
     pair_pack.reserve(atom->nmax, P::WIDTH);
-    accumulators.reserve(nthreads, atom->nmax, sum_layout.width);
+    accumulators.reserve(nthreads, atom->nmax, record_layout.width);
     if (static_cast<int>(blocks.size()) < nthreads) blocks.resize(nthreads);
 
     // thread t of n takes the part [t/n, (t+1)/n) of a range
@@ -276,25 +272,13 @@ void PairSPHExlo::vector_pairs(const Viscosity &visc, int first, int last, Recor
 {
   using T = TermSet<TERMS>;
   using P = PackedRecord<Viscosity::NEEDS_GRADIENT, T::ART>;
-  using S = PairSumLayout;
+  using Sums = PairAccumulator<Cartesian, TERMS>;
   constexpr int N = NeighbourBlock::SIZE;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double cutoff_sq = 4.0 * kern.h * kern.h;
   const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
   (void) inum;
-  // the sums of atom j in the records of this thread
-  auto record_sums = [this](double *row) {
-    const PairSumLayout &l = sum_layout;
-    return AtomSums{row + S::F,
-                    row + S::DRHO,
-                    row + S::DE,
-                    row + S::COUNT,
-                    row + S::MU,
-                    l.L >= 0 ? row + l.L : nullptr,
-                    l.XSPH >= 0 ? row + l.XSPH : nullptr,
-                    l.KMAT >= 0 ? row + l.KMAT : nullptr};
-  };
 
   for (int ii = first; ii < last; ii++) {
     const int i = ilist[ii];
@@ -303,7 +287,7 @@ void PairSPHExlo::vector_pairs(const Viscosity &visc, int first, int last, Recor
                      rec + P::A, rec[P::PR], rec + P::R, rec + P::L};
     const double mi = rec[P::MASS];
     double *si = sums.row(i);
-    PairAccumulator<TERMS> acc(mi, T::AVERAGE ? mi / rec[P::D] : mi, si[S::MU]);
+    Sums acc(mi, T::AVERAGE ? mi / rec[P::D] : mi, si[Sums::LAYOUT.offset[SUM_MU]]);
 
     const int *jlist = firstneigh[i];
     const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
@@ -330,11 +314,11 @@ void PairSPHExlo::vector_pairs(const Viscosity &visc, int first, int last, Recor
         const double *recj = pair_pack.row(j);
         const double mj = recj[P::MASS];
         double fi[3];
-        acc.add(record_sums(sums.row(j)), newton_pair || j < nlocal, mj,
+        acc.add(record_sums(sums.row(j), Sums::LAYOUT), newton_pair || j < nlocal, mj,
                 T::AVERAGE ? mj / recj[P::D] : mj, del, r, fi);
       }
     }
-    acc.finish(record_sums(si));
+    acc.finish(record_sums(si, Sums::LAYOUT));
   }
 }
 
@@ -345,25 +329,16 @@ void PairSPHExlo::vector_pairs(const Viscosity &visc, int first, int last, Recor
 
 void PairSPHExlo::reduce_sums(int nthreads, int first, int last)
 {
-  using S = PairSumLayout;
-  double **f = atom->f;
-  const int Lsum = sum_layout.L, Xsum = sum_layout.XSPH, Ksum = sum_layout.KMAT;
   for (int t = 0; t < nthreads; t++) {
     const RecordArray &sums = accumulators.of(t);
-    for (int i = first; i < last; i++) {
-      const double *s = sums.row(i);
-      for (int k = 0; k < 3; k++) f[i][k] += s[S::F + k];
-      drho[i] += s[S::DRHO];
-      denergy[i] += s[S::DE];
-      support_count[i] += s[S::COUNT];
-      if (s[S::MU] > mu_max[i]) mu_max[i] = s[S::MU];
-      if (Lsum >= 0)
-        for (int k = 0; k < 9; k++) vgrad[i][k] += s[Lsum + k];
-      if (Xsum >= 0)
-        for (int k = 0; k < 3; k++) xsph[i][k] += s[Xsum + k];
-      if (Ksum >= 0)
-        for (int k = 0; k < 9; k++) kmat[i][k] += s[Ksum + k];
-    }
+    for_each_field([&](auto f) SPH_EXLO_LAMBDA_INLINE {
+      constexpr int F = decltype(f)::value;
+      const int offset = record_layout.offset[F];
+      if (offset < 0) return;
+      double *storage = sum_storage[F];
+      for (int i = first; i < last; i++)
+        combine_row<F>(storage + static_cast<size_t>(i) * SUM_TABLE[F].width, sums.row(i) + offset);
+    });
   }
 }
 
@@ -391,7 +366,7 @@ void PairSPHExlo::scalar_pairs(const Viscosity &visc)
     const int i = ilist[ii];
     const PairSide a = side<T::AVERAGE>(i);
     const double mi = rmass ? rmass[i] : mass[type[i]];
-    PairAccumulator<TERMS> acc(mi, T::AVERAGE ? mi / density[i] : mi, mu_max[i]);
+    PairAccumulator<Cartesian, TERMS> acc(mi, T::AVERAGE ? mi / density[i] : mi, mu_max[i]);
 
     const int *jlist = firstneigh[i];
     const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
@@ -415,13 +390,6 @@ void PairSPHExlo::scalar_pairs(const Viscosity &visc)
     }
     acc.finish(own_sums(i));
   }
-}
-
-// the sums of atom i in the arrays of the pair style
-AtomSums PairSPHExlo::own_sums(int i) const
-{
-  return {atom->f[i], &drho[i], &denergy[i], &support_count[i],
-          &mu_max[i], vgrad[i], xsph[i],     correction ? kmat[i] : nullptr};
 }
 
 /* ----------------------------------------------------------------------
@@ -496,7 +464,7 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
                                                        art, art_power, r);
       // the accumulation of the real pairs, the image's share left out
       const double mj = mass_of(j);
-      PairAccumulator<TERMS> acc(mass_of(i), 0.0, mu_max[i]);
+      PairAccumulator<Cartesian, TERMS> acc(mass_of(i), 0.0, mu_max[i]);
       acc.add_to_i(mj, T::AVERAGE ? mj / density[j] : mj, del, r, fwall);
       acc.finish(own_sums(i));
       if (wall.normal_force) wall.normal_force[i] += wall.side * fwall[wall.axis];

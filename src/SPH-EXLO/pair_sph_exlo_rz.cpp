@@ -180,7 +180,14 @@ void PairSPHExloRZ::grow_rz_arrays()
   memory->destroy(eta);
   memory->create(kappa, nmax_rz, "sph/exlo/rz:kappa");
   memory->create(eta, nmax_rz, "sph/exlo/rz:eta");
-  style_sum = kappa;    // summed over ranks with the sums of the base class
+}
+
+// the sums of the base class and the hoop factor (sph_exlo_pair_sums.h)
+void PairSPHExloRZ::bind_sums()
+{
+  grow_rz_arrays();
+  PairSPHExlo::bind_sums();
+  sum_storage[SUM_HOOP] = kappa;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -189,7 +196,6 @@ void PairSPHExloRZ::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   begin_evaluation();
-  grow_rz_arrays();
 
   // an atom on or behind the axis has no ring: stop with its id before 1/r is used
   double **x = atom->x;
@@ -215,6 +221,7 @@ void PairSPHExloRZ::compute(int eflag, int vflag)
   prepare_atoms();
   // the loops specialised on the kernel and on XSPH (the velocity gradient is always
   // needed: the density rate follows from its trace)
+  evaluation_sums = sum_layout(true, xsph_on ? TERM_STRENGTH | TERM_XSPH : TERM_STRENGTH);
   with_kernel_type(kern.type, [&](auto k) {
     constexpr KernelType K = decltype(k)::value;
     std::visit(
@@ -247,7 +254,6 @@ void PairSPHExloRZ::prepare_atoms()
 
   for (int i = 0; i < nall; i++) {
     start_sums(i);
-    kappa[i] = 0.0;
     const double rho = density[i];
     eta[i] = TWO_PI * x[i][0] * rho;
     // sigma_rho2 holds B = sigma/(rho eta) here (in-plane components only)
@@ -274,9 +280,7 @@ PairSide PairSPHExloRZ::side_rz(int j) const
 template <KernelType K, int TERMS, class Viscosity>
 void PairSPHExloRZ::real_pairs_rz(const Viscosity &visc)
 {
-  constexpr bool XSPH = TermSet<TERMS>::XSPH;
   double **x = atom->x;
-  double **f = atom->f;
   const double *rmass = atom->rmass;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
@@ -288,6 +292,7 @@ void PairSPHExloRZ::real_pairs_rz(const Viscosity &visc)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const PairSide a = side_rz(i);
+    const AtomSums sums_i = own_sums(i);
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
@@ -295,38 +300,18 @@ void PairSPHExloRZ::real_pairs_rz(const Viscosity &visc)
       const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0};
       const double rsq = del[0] * del[0] + del[1] * del[1];
       if (rsq >= cutoff_sq) continue;
-      support_count[i] += 1.0;
-      support_count[j] += 1.0;
       PairRates r;
       pair_interaction<Axisymmetric, TERMS, Viscosity, K>(kern, visc, a, side_rz(j), del, rsq, 1.0,
                                                           0.0, 0, r);
-      if (r.compression > mu_max[i]) mu_max[i] = r.compression;
-      if (r.compression > mu_max[j]) mu_max[j] = r.compression;
       const double mi = rmass[i], mj = rmass[j];
       const double mm = mi * mj;
-      const double fx = mm * r.acc[0], fy = mm * r.acc[1];
-      const double gx = r.g[0];
-
-      f[i][0] += fx;
-      f[i][1] += fy;
-      denergy[i] += mj * r.ework;
-      subtract_outer<2>(vgrad[i], mj, r.dv, r.g);
-      const double dk = gx * (1.0 / a.d - 1.0 / eta[j]);
-      kappa[i] += mj * dk;
-      if (XSPH)
-        for (int k = 0; k < 2; k++) xsph[i][k] -= mj * r.wx * r.dv[k];
-      if (newton_pair || j < nlocal) {
-        // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        denergy[j] += mi * r.ework;
-        subtract_outer<2>(vgrad[j], mi, r.dv, r.g);
-        kappa[j] += mi * dk;
-        if (XSPH)
-          for (int k = 0; k < 2; k++) xsph[j][k] += mi * r.wx * r.dv[k];
-      }
+      double fi[3] = {0.0, 0.0, 0.0};
+      add_pair_side<Axisymmetric, TERMS>(sums_i, true, {mj, mj}, mm, del, r, fi);
+      // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
+      if (newton_pair || j < nlocal)
+        add_pair_side<Axisymmetric, TERMS>(own_sums(j), false, {mi, mi}, mm, del, r, fi);
       if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, del[0], del[1], 0.0);
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fi[0], fi[1], 0.0, del[0], del[1], 0.0);
     }
   }
 }
@@ -344,7 +329,6 @@ template <KernelType K, int TERMS, class Viscosity>
 void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, const Viscosity &visc,
                               double buf[3][6])
 {
-  constexpr bool XSPH = TermSet<TERMS>::XSPH;
   double **x = atom->x;
   double **v = atom->v;
   double *xm = buf[0], *vm = buf[1], *Bm = buf[2];
@@ -393,26 +377,17 @@ void PairSPHExloRZ::one_sided(int ia, int j, const Image &img, const Viscosity &
   const double del[3] = {x[ia][0] - xm[0], x[ia][1] - xm[1], 0.0};
   const double rsq = del[0] * del[0] + del[1] * del[1];
   if (rsq >= 4.0 * kern.h * kern.h) return;
-  support_count[ia] += 1.0;
   const PairSide b = {xm, vm, eta[j], csound[j], Bm, 0.0, nullptr, Lm};
   PairRates r;
   pair_interaction<Axisymmetric, TERMS, Viscosity, K>(kern, visc, side_rz(ia), b, del, rsq, sign,
                                                       0.0, 0, r);
-  if (r.compression > mu_max[ia]) mu_max[ia] = r.compression;
+  // the image's mass carries the sign in the velocity gradient, where it weighs the
+  // bracket of ia; the image receives nothing
   const double mb = atom->rmass[j];
-  const double fx = atom->rmass[ia] * mb * r.acc[0], fy = atom->rmass[ia] * mb * r.acc[1];
-  double **f = atom->f;
-  f[ia][0] += fx;
-  f[ia][1] += fy;
-  if (img.wall) {
-    const double fm[3] = {fx, fy, 0.0};
-    img.wall->tally(ia, fm);
-  }
-  denergy[ia] += mb * 0.5 * r.pi * r.vdotg;    // r.ework, in this loop's order
-  subtract_outer<2>(vgrad[ia], sign * mb, r.dv, r.g);
-  kappa[ia] += mb * r.g[0] * (sign / eta[ia] - 1.0 / eta[j]);
-  if (XSPH)
-    for (int k = 0; k < 2; k++) xsph[ia][k] -= mb * r.wx * r.dv[k];
+  double fi[3] = {0.0, 0.0, 0.0};
+  add_pair_side<Axisymmetric, TERMS>(own_sums(ia), true, {mb, sign * mb}, atom->rmass[ia] * mb, del,
+                                     r, fi);
+  if (img.wall) img.wall->tally(ia, fi);
 }
 
 /* ----------------------------------------------------------------------

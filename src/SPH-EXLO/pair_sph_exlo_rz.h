@@ -57,6 +57,7 @@ class PairSPHExloRZ : public PairSPHExlo {
   void one_sided(int a, int j, const Image &img, const Viscosity &, double buffer[3][6]);
   void finish_rates_rz();
   void grow_rz_arrays();
+  void bind_sums() override;
 };
 
 }    // namespace LAMMPS_NS

@@ -56,6 +56,58 @@ template <int TERMS> struct TermSet {
   static constexpr bool KGRAD = (TERMS & TERM_KGRAD) != 0;
 };
 
+// what a run asks of the pair equations, from the pair_style keywords and the materials
+enum TermCorrection { TERMS_UNCORRECTED, TERMS_MOMENT, TERMS_CONSERVATIVE };
+struct TermOptions {
+  bool art_stress;    // artificial stress on
+  bool gradient;      // a deviator or the viscosity model needs the velocity gradient
+  bool xsph;          // XSPH on
+  bool average;       // momentum average
+  int correction;     // TermCorrection: none, a summed moment matrix (full, stress), conservative
+};
+
+// the runs pair_style sph/exlo accepts: a correction needs the symmetric momentum form
+constexpr bool term_options_allowed(const TermOptions &o)
+{
+  return !(o.average && o.correction != TERMS_UNCORRECTED);
+}
+
+// the term set of a run: every correction and the average form sum the velocity
+// gradient; the conservative correction uses the corrected kernel gradient
+constexpr int term_set(const TermOptions &o)
+{
+  int terms = 0;
+  if (o.art_stress) terms |= TERM_ART_STRESS;
+  if (o.gradient || o.correction != TERMS_UNCORRECTED || o.average) terms |= TERM_STRENGTH;
+  if (o.correction == TERMS_MOMENT) terms |= TERM_CORRECTION;
+  if (o.correction == TERMS_CONSERVATIVE) terms |= TERM_KGRAD;
+  if (o.xsph) terms |= TERM_XSPH;
+  if (o.average) terms |= TERM_AVERAGE;
+  return terms;
+}
+
+// the term sets of all accepted runs, found at compile time: each gets its specialised
+// pair loops, so no run can ask for a loop that was not compiled
+struct TermSetList {
+  int set[48] = {};
+  int count = 0;
+};
+constexpr TermSetList all_term_sets()
+{
+  TermSetList list;
+  for (int bits = 0; bits < 48; bits++) {
+    const TermOptions o{(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0, (bits & 8) != 0,
+                        bits / 16};
+    if (!term_options_allowed(o)) continue;
+    const int terms = term_set(o);
+    bool known = false;
+    for (int k = 0; k < list.count; k++) known = known || list.set[k] == terms;
+    if (!known) list.set[list.count++] = terms;
+  }
+  return list;
+}
+inline constexpr TermSetList TERM_SETS = all_term_sets();
+
 struct Cartesian {
   static constexpr int DIM = 3;    // plane strain runs in 3 components with z = 0
   static constexpr bool AXISYMMETRIC = false;
@@ -89,6 +141,7 @@ struct PairRates {
   double pi;             // viscous term Pi_ab of the bracket
   double compression;    // -mu of the viscosity for approaching pairs, else 0
   double wx;             // XSPH weight 2 W_ab / (d_a + d_b), with TERM_XSPH only
+  double hoop;           // (sign/eta_a - 1/eta_b) d W/dr_a of the kernel hoop factor (rz)
 };
 
 // the arrays of a (LAMMPS) neighbour list that the pair loops read
@@ -141,6 +194,7 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
     r.acc[0] = bxx * gx + bxy * gy;
     r.acc[1] = bxy * gx + byy * gy;
     r.ework = 0.5 * pi * r.vdotg;
+    r.hoop = gx * (sign / a.d - 1.0 / b.d);
   } else {
     const double gz = r.g[2];
     double axx, ayy, azz, axy, axz, ayz;
@@ -238,92 +292,6 @@ inline void pair_interaction(const Kernel &kern, const Viscosity &viscosity, con
   // Monaghan's XSPH: sum_j m_j / dbar_ij (v_j - v_i) W_ij
   if constexpr (T::XSPH) r.wx = kern.w_as<K>(dist) * 2.0 / (a.d + b.d);
 }
-
-// where a pair loop adds the sums of one atom: force, continuity and energy rates, number
-// of interactions, largest compression, and the velocity-gradient, XSPH and
-// moment-matrix sums (nullptr where the term is off)
-struct AtomSums {
-  double *f, *drho, *de, *count, *mu, *L, *xsph, *kmat;
-};
-
-// the sums of atom i over its pairs, held in registers, and what one pair (i, j) adds to
-// both atoms: the accumulation of the scalar and of the vector pair loop, so that both
-// add the same products in the order of the neighbour list
-template <int TERMS> struct PairAccumulator {
-  using T = TermSet<TERMS>;
-  double mi, lwi;    // mass of i and its weight in L_j (m_i, or m_i/rho_i in the average form)
-  double f[3] = {0.0, 0.0, 0.0};
-  double drho = 0.0, de = 0.0, count = 0.0, mu;
-  double L[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  double xs[3] = {0.0, 0.0, 0.0};
-  double M[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-
-  PairAccumulator(double mass_i, double weight_i, double mu_i) : mi(mass_i), lwi(weight_i), mu(mu_i)
-  {
-  }
-
-  // what the pair with j (mass mj, weight lwj in L_i) adds to i alone: the pairs with
-  // the images of a wall, whose image receives nothing. The force on i is returned in fi.
-  inline void add_to_i(double mj, double lwj, const double *del, const PairRates &r, double *fi)
-  {
-    count += 1.0;
-    if (r.compression > mu) mu = r.compression;
-    const double mm = mi * mj;
-    fi[0] = mm * r.acc[0];
-    fi[1] = mm * r.acc[1];
-    fi[2] = mm * r.acc[2];
-    f[0] += fi[0];
-    f[1] += fi[1];
-    f[2] += fi[2];
-    drho += mj * r.vdotg;
-    de += mj * r.ework;
-    // (v_j - v_i) x grad_i W weighted by the neighbour, and (x_j - x_i) x grad_i W, the
-    // moment matrix of the gradient correction
-    if (T::STRENGTH) subtract_outer<3>(L, lwj, r.dv, r.g);
-    if (T::CORRECTION) subtract_outer<3>(M, mj, del, r.g);
-    if (T::XSPH)
-      for (int k = 0; k < 3; k++) xs[k] -= mj * r.wx * r.dv[k];
-  }
-
-  // the pair with j (mass mj, weight lwj in L_i); j gets its share only with to_j. The
-  // force on i is returned in fi (for a per-pair tally).
-  inline void add(const AtomSums &j, bool to_j, double mj, double lwj, const double *del,
-                  const PairRates &r, double *fi)
-  {
-    add_to_i(mj, lwj, del, r, fi);
-    *j.count += 1.0;
-    if (r.compression > *j.mu) *j.mu = r.compression;
-    const double fx = fi[0], fy = fi[1], fz = fi[2];
-    if (to_j) {
-      // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
-      j.f[0] -= fx;
-      j.f[1] -= fy;
-      j.f[2] -= fz;
-      *j.drho += mi * r.vdotg;
-      *j.de += mi * r.ework;
-      if (T::STRENGTH) subtract_outer<3>(j.L, lwi, r.dv, r.g);
-      if (T::CORRECTION) subtract_outer<3>(j.kmat, mi, del, r.g);
-      if (T::XSPH)
-        for (int k = 0; k < 3; k++) j.xsph[k] += mi * r.wx * r.dv[k];
-    }
-  }
-
-  // the sums of i added to its own
-  inline void finish(const AtomSums &i) const
-  {
-    for (int k = 0; k < 3; k++) i.f[k] += f[k];
-    *i.drho += drho;
-    *i.de += de;
-    *i.count += count;
-    if (T::STRENGTH)
-      for (int k = 0; k < 9; k++) i.L[k] += L[k];
-    if (T::XSPH)
-      for (int k = 0; k < 3; k++) i.xsph[k] += xs[k];
-    if (T::CORRECTION)
-      for (int k = 0; k < 9; k++) i.kmat[k] += M[k];
-    *i.mu = mu;
-  }
-};
 
 }    // namespace SPHExlo_NS
 

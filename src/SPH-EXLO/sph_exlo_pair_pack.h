@@ -83,32 +83,6 @@ template <bool GRADIENT, bool ART> struct PackedRecord {
   static constexpr int WIDTH = (USED + 7) & ~7;    // whole cache lines
 };
 
-// what the loop adds to an atom: force, continuity and energy rates, number of
-// interactions, largest compression, then velocity-gradient sums, XSPH and the moment
-// matrix of the correction, each only when the run needs it
-struct PairSumLayout {
-  enum { F = 0, DRHO = 3, DE = 4, COUNT = 5, MU = 6, FIXED = 7 };
-  int L = -1, XSPH = -1, KMAT = -1;
-  int width = FIXED;
-
-  PairSumLayout() = default;
-  PairSumLayout(bool gradient, bool xsph, bool kmat)
-  {
-    if (gradient) {
-      L = width;
-      width += 9;
-    }
-    if (xsph) {
-      XSPH = width;
-      width += 3;
-    }
-    if (kmat) {
-      KMAT = width;
-      width += 9;
-    }
-  }
-};
-
 // one record array of sums per thread
 class PairAccumulators {
  public:
