@@ -264,3 +264,97 @@ def test_callgrind_steps_tables():
     for bad in [["x.so", "--labels", "a", "b"], ["x.so", "--steps", "30", "10"], ["x.so", "--vars", "nsteps=5"]]:
         with pytest.raises(SystemExit):
             cg.parse_args(bad)
+
+
+CALLGRIND_CACHE = """# callgrind format
+version: 1
+creator: callgrind-3.19.0
+desc: I1 cache: 32768 B, 64 B, 8-way associative
+desc: D1 cache: 32768 B, 64 B, 8-way associative
+desc: LL cache: 4194304 B, 64 B, 16-way associative
+desc: Timerange: Basic block 0 - 10
+positions: line
+events: Ir Dr Dw I1mr D1mr D1mw ILmr DLmr DLmw
+summary: 1000 400 200 3 40 20 1 4 2
+
+ob=(1) /lib/liblammps.so.0
+fl=(1) ???
+fn=(1) main
+0 1000 400 200 3 40 20 1 4 2
+"""
+
+
+def test_callgrind_steps_cache_events():
+    cg = load_bench("callgrind_steps")
+    events, caches = cg.parse_events(CALLGRIND_CACHE.splitlines(True))
+    assert events == {"Ir": 1000, "Dr": 400, "Dw": 200, "I1mr": 3, "D1mr": 40, "D1mw": 20,
+                      "ILmr": 1, "DLmr": 4, "DLmw": 2}
+    assert caches == {"I1": "32768 B, 64 B, 8-way associative", "D1": "32768 B, 64 B, 8-way associative",
+                      "LL": "4194304 B, 64 B, 16-way associative"}
+    assert cg.parse_events(CALLGRIND.splitlines(True)) == ({"Ir": 1000}, {})
+    assert cg.cycle_estimate(events) == 1000 + 10 * 63 + 100 * 7
+
+    def run(steps, scale):
+        return {"atoms": 10, "steps": steps, "total": 100 * scale, "functions": {},
+                "events": {e: v * scale for e, v in events.items()}}
+    sorted_ = cg.per_particle_step(run(5, 1), run(15, 3))
+    scrambled = cg.per_particle_step(run(5, 1), run(15, 5))
+    assert sorted_["events"]["D1mr"] == 0.8 and scrambled["events"]["DLmw"] == 0.08
+    info = {"refine": "2", "threads": 1, "valgrind": "valgrind-3.19.0", "steps": [5, 15], "vars": ["dx=1"],
+            "refine_used": False, "load": (1.5, 1.0, 0.5),
+            "date": "2026-12-20", "nproc": 2, "cpu": "AMD EPYC", "plugins": ["/a/x.so", "/a/x.so"],
+            "input": "examples/plate-impact/in.plate_impact", "commands": [["atom_modify sort 0 0.0"], []],
+            "scrambled": ["b"], "caches": caches}
+    text = cg.markdown(["a", "b"], [sorted_, scrambled], [], info)
+    assert text.startswith("in.plate_impact (examples/plate-impact/in.plate_impact), 10 atoms, 1 thread(s)")
+    assert "load average 1.50 at the start" in text
+    assert "LL 4194304 B, 64 B, 16-way associative" in text
+    assert "| a | `/a/x.so` | atom_modify sort 0 0.0 | 2 | 1.000 | 1.20 | 0.80 | 0.40 | 0.12 | 0.08 | 0.04 |" in text
+    assert "| b | `/a/x.so` | atoms scrambled; (none) | 4 | 2.000 |" in text
+
+
+def test_callgrind_steps_inputs():
+    cg = load_bench("callgrind_steps")
+    text = ("variable nsteps index 5\ncreate_atoms 1 region a\ncreate_atoms 1 region b &\n  units box\n"
+            "group g region a\nrun ${nsteps}\nrun 0\n")
+    out = cg.edit_input(text, before_run=["atom_modify sort 0 0.0"], after_create=["read_dump f 0 x y z"], steps=5)
+    assert out.splitlines() == ["variable nsteps index 5", "create_atoms 1 region a", "create_atoms 1 region b &",
+                                "  units box", "read_dump f 0 x y z", "group g region a",
+                                "atom_modify sort 0 0.0", "run ${nsteps}", "run 0"]
+    capped = cg.edit_input("create_atoms 1 box\nrun 100000 # long\n", steps=7).splitlines()
+    assert capped[1:3] == ["variable bench_step equal step",
+                           "fix bench_steps all halt 1 v_bench_step >= 7 error continue"]
+    with pytest.raises(ValueError):
+        cg.edit_input("create_atoms 1 box\n# run 5\n")
+    dump = "ITEM: TIMESTEP\n0\nITEM: ATOMS id x y z\n" + "".join(f"{i} {i}.0 0 {-i}\n" for i in range(1, 21))
+    shuffled = cg.permuted_dump(dump, 3).splitlines()
+    rows = [line.split() for line in shuffled[3:]]
+    assert [r[0] for r in rows] == [str(i) for i in range(1, 21)]
+    assert sorted(r[1:] for r in rows) == sorted([f"{i}.0", "0", f"{-i}"] for i in range(1, 21))
+    assert [r[1] for r in rows] != [f"{i}.0" for i in range(1, 21)]
+    assert cg.permuted_dump(dump, 3) == cg.permuted_dump(dump, 3)
+    assert cg.parse_variant("no sort = atom_modify sort 0 0.0; neigh_modify every 2") == (
+        "no sort", ["atom_modify sort 0 0.0", "neigh_modify every 2"])
+    assert cg.parse_variant("default=") == ("default", [])
+    args = cg.parse_args(["x.so", "--variant", "a=atom_modify sort 0 0.0", "b=", "--scrambled", "b", "--cache-sim",
+                          "--LL", "4194304,16,64"])
+    assert args.labels == ["a", "b"] and cg.builds(args)[1] == ("b", "x.so", [], True)
+    assert cg.valgrind_options(args) == ["--cache-sim=yes", "--LL=4194304,16,64"]
+    for bad in [["x.so", "y.so", "--variant", "a="], ["x.so", "--variant", "=cmd"], ["x.so", "--variant", "a", "b="],
+                ["x.so", "--variant", "a=", "--scrambled", "c"], ["x.so", "--LL", "1,1,64"],
+                ["x.so", "--variant", "a=", "--labels", "z"]]:
+        with pytest.raises(SystemExit):
+            cg.parse_args(bad)
+
+
+def test_throughput_variants():
+    tp = load_bench("throughput")
+
+    class Args:
+        vars, portable, host, baseline, threads, input = ["skin=0.3"], "p.so", None, None, 1, None
+        variant, scrambled = ["no sort=atom_modify sort 0 0.0", "bad order=atom_modify sort 0 0.0"], ["bad order"]
+    out = tp.variants(Args)
+    assert [v[0] for v in out] == ["smd/ulsph", "sph/exlo scalar", "sph/exlo vector", "sph/exlo vector, no sort",
+                                   "sph/exlo vector, bad order"]
+    assert out[3][5] == ("atom_modify sort 0 0.0",) and out[3][2] == {"skin": "0.3"}
+    assert [v[6] for v in out] == [False, False, False, False, True]
