@@ -614,6 +614,80 @@ double PairSPHExlo::mass_of(int i) const
 }
 
 /* ----------------------------------------------------------------------
+   the pairs (i, j) of the half list within a body, with what each adds to a
+   per-atom sum of width doubles: start_atom(i, to_i) before the neighbours of
+   i, then visit(i, j, to_i, to_j), with to_j = nullptr where j takes no share
+   (a ghost with newton off). One thread adds into target in the order of the
+   list. With threads, each takes a contiguous part of the list and adds the
+   shares of its atoms i into target (each i is in the part of one thread) and
+   those of their neighbours j into records of its own, which are then added
+   to target atom by atom, thread by thread: the order of the sums then
+   depends on the number of threads, as in the vector pair loop.
+------------------------------------------------------------------------- */
+
+template <class StartAtom, class Visit>
+void PairSPHExlo::scatter_pairs(int width, double *target, const StartAtom &start_atom,
+                                const Visit &visit)
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
+  auto row = [width](double *base, int k) {
+    return base + static_cast<size_t>(k) * width;
+  };
+  // the list entries [first, last), the shares of j into share_of(j)
+  auto pairs = [&](int first, int last, const auto &share_of) {
+    for (int ii = first; ii < last; ii++) {
+      const int i = ilist[ii];
+      double *to_i = row(target, i);
+      start_atom(i, to_i);
+      const int *jlist = firstneigh[i];
+      const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        visit(i, j, to_i, (newton_pair || j < nlocal) ? share_of(j) : nullptr);
+      }
+    }
+  };
+  const int nthreads = loop_threads();
+  if (nthreads == 1) {
+    pairs(0, inum, [&](int j) {
+      return row(target, j);
+    });
+    atom_loops.note_threads(1);
+    return;
+  }
+#if defined(_OPENMP)
+  scatter_records.reserve(nthreads, atom->nmax, width);
+  auto part = [nthreads](int count, int t) {
+    return static_cast<int>(static_cast<long>(count) * t / nthreads);
+  };
+  int ran = nthreads;
+#pragma omp parallel num_threads(nthreads)
+  {
+    const int t = omp_get_thread_num();
+#pragma omp single nowait
+    ran = omp_get_num_threads();
+    RecordArray &own = scatter_records.of(t);
+    own.zero(nall);
+    pairs(part(inum, t), part(inum, t + 1), [&](int j) {
+      return own.row(j);
+    });
+#pragma omp barrier
+    for (int k = part(nall, t); k < part(nall, t + 1); k++) {
+      double *to = row(target, k);
+      for (int s = 0; s < nthreads; s++) {
+        const double *share = scatter_records.of(s).row(k);
+        for (int c = 0; c < width; c++) to[c] += share[c];
+      }
+    }
+  }
+  atom_loops.note_threads(ran);
+#endif
+}
+
+/* ----------------------------------------------------------------------
    density by summation rho_i = sum_j m_j W_ij (self term included), with the
    mirror images of the walls, for owned atoms and then their ghosts
 ------------------------------------------------------------------------- */
@@ -633,35 +707,33 @@ void PairSPHExlo::sum_density()
                      (xa[2] - xm[2]) * (xa[2] - xm[2]));
   };
 
-  for (int i = 0; i < nall; i++) rho_sum[i] = (i < nlocal) ? mass_of(i) * kern.w(0.0) : 0.0;
+  atom_loops.for_each(nall, [&](int i) {
+    rho_sum[i] = (i < nlocal) ? mass_of(i) * kern.w(0.0) : 0.0;
+  });
 
-  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    // the images as the force loop forms them: of j for i when the wall holds both
+  // the images as the force loop forms them: of j for i when the wall holds both
+  auto self_images = [&](int i, double *to_i) {
     for (std::size_t w = 0; w < walls.size(); w++)
       if (walls[w].distance(x[i]) < support && wall_holds[w][i])
-        rho_sum[i] += mass_of(i) * kern.w(mirror_distance(walls[w], x[i], x[i]));
-    const int *jlist = firstneigh[i];
-    const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cutoff_sq) continue;
-      const double w = kern.w(std::sqrt(rsq));
-      rho_sum[i] += mass_of(j) * w;
-      if (newton_pair || j < nlocal) rho_sum[j] += mass_of(i) * w;
-      for (std::size_t w = 0; w < walls.size(); w++) {
-        const MirrorPlane &wall = walls[w];
-        if (wall.distance(x[i]) >= support || wall.distance(x[j]) >= support) continue;
-        if (!wall_holds[w][i] || !wall_holds[w][j]) continue;
-        const double wm = kern.w(mirror_distance(wall, x[i], x[j]));
-        rho_sum[i] += mass_of(j) * wm;                                   // image of j seen by i
-        if (newton_pair || j < nlocal) rho_sum[j] += mass_of(i) * wm;    // image of i seen by j
-      }
+        to_i[0] += mass_of(i) * kern.w(mirror_distance(walls[w], x[i], x[i]));
+  };
+  auto pair = [&](int i, int j, double *to_i, double *to_j) {
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    if (rsq >= cutoff_sq) return;
+    const double w = kern.w(std::sqrt(rsq));
+    to_i[0] += mass_of(j) * w;
+    if (to_j) to_j[0] += mass_of(i) * w;
+    for (std::size_t w = 0; w < walls.size(); w++) {
+      const MirrorPlane &wall = walls[w];
+      if (wall.distance(x[i]) >= support || wall.distance(x[j]) >= support) continue;
+      if (!wall_holds[w][i] || !wall_holds[w][j]) continue;
+      const double wm = kern.w(mirror_distance(wall, x[i], x[j]));
+      to_i[0] += mass_of(j) * wm;              // image of j seen by i
+      if (to_j) to_j[0] += mass_of(i) * wm;    // image of i seen by j
     }
-  }
+  };
+  scatter_pairs(1, rho_sum, self_images, pair);
   if (newton_pair) {
     comm_stage = STAGE_DENSITY;
     comm->reverse_comm(this, 1);
@@ -763,18 +835,15 @@ void PairSPHExlo::correction_matrices()
       for (int b = 0; b < 3; b++) Mi[3 * a + b] -= mj * del[a] * gw * del[b];
   };
 
-  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int *jlist = firstneigh[i];
-    const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      moment(kmat[i], mass_of(j), del);
-      if (newton_pair || j < nlocal) moment(kmat[j], mass_of(i), del);
-    }
-  }
+  scatter_pairs(
+      9, kmat[0],
+      [](int, double *) {
+      },
+      [&](int i, int j, double *to_i, double *to_j) {
+        const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+        moment(to_i, mass_of(j), del);
+        if (to_j) moment(to_j, mass_of(i), del);
+      });
   // the mirrors of the walls, as mirror_pairs sees them: the image of j acts on i
   for (std::size_t w = 0; w < walls.size(); w++) {
     const MirrorPlane &wall = walls[w];
@@ -791,12 +860,12 @@ void PairSPHExlo::correction_matrices()
   comm_stage = STAGE_MOMENT;
   if (newton_pair) comm->reverse_comm(this, 9);
 
-  for (int i = 0; i < nlocal; i++) {
+  atom_loops.for_each(nlocal, [&](int i) {
     double inv[3][3];
     double *K = kmat[i];
     if (!moment_inverse(kmat[i], 1.0 / density[i], inv)) {
       for (int k = 0; k < 9; k++) K[k] = (k % 4 == 0) ? 1.0 : 0.0;
-      continue;
+      return;
     }
     for (int k = 0; k < 9; k++) K[k] = inv[k % 3][k / 3];    // K = M^-T
     // the correction of a plane free surface (a half-space of neighbours) doubles the
@@ -808,7 +877,7 @@ void PairSPHExlo::correction_matrices()
     const double amplification = correction_norm(K);
     if (amplification > MAX_CORRECTION)
       for (int k = 0; k < 9; k++) K[k] *= MAX_CORRECTION / amplification;
-  }
+  });
   comm->forward_comm(this, 9);
   comm_stage = STAGE_RATES;
 }

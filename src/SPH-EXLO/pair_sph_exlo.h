@@ -192,6 +192,10 @@ class PairSPHExlo : public Pair {
   void mirror_pairs(const Viscosity &);
   double viscous_signal_of(double c, double mu) const;
   void sum_density();
+  // the pairs of the half list with a scatter to j, on the threads of the rank
+  SPHExlo_NS::PairAccumulators scatter_records;    // per thread and atom: the shares of j
+  template <class StartAtom, class Visit>
+  void scatter_pairs(int width, double *target, const StartAtom &start_atom, const Visit &visit);
   void correction_matrices();
   static double correction_norm(const double *K);
   static constexpr double MAX_CORRECTION = 2.0;    // largest |K|: that of a plane free surface

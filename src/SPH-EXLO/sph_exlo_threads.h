@@ -61,6 +61,12 @@ class AtomLoops {
     record(1);
   }
 
+  // a loop of the caller's own ran on this many threads
+  void note_threads(int ran)
+  {
+    record(ran);
+  }
+
   // the fewest threads a loop ran on since the last clear(), 0 if none ran
   double fewest_threads() const
   {

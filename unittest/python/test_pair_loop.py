@@ -34,8 +34,14 @@ run             0
 """
 
 
-def scene_text(pair_options, fix_options="", package=""):
-    return package + "\n" + two_blocks(pair_options, fix_options, "-200.0 -20.0 0") + RUN
+WALL = "fix             w all wall/sph/exlo ylo -0.5e-3\n"
+
+
+def scene_text(pair_options, fix_options="", package="", steps=100, wall=True):
+    run = RUN.replace("run             100", f"run             {steps}")
+    if not wall:
+        run = run.replace(WALL, "")
+    return package + "\n" + two_blocks(pair_options, fix_options, "-200.0 -20.0 0") + run
 
 
 COLUMNS = ["x", "y", "z", "vx", "vy", "vz"] + [f"f_int[{k}]" for k in range(1, 10)]
@@ -73,7 +79,7 @@ def max_relative_difference(a, b):
     return worst
 
 
-def run_counted(tmp_path, name, pair_options, fix_options="", package=""):
+def run_counted(tmp_path, name, pair_options, fix_options="", package="", steps=100, wall=True):
     """The scene in a Python child process; returns the snapshot and which loop evaluated
     the real pairs: (vector evaluations, scalar evaluations, threads of the last vector
     one, fewest threads of a per-atom loop of the pair's last evaluation, the same of fix
@@ -81,7 +87,7 @@ def run_counted(tmp_path, name, pair_options, fix_options="", package=""):
     started in the test process would initialise MPI there (as a singleton), and the
     mpirun of a later test would inherit that MPI's environment (seen with Open MPI)."""
     script = tmp_path / f"in.{name}"
-    script.write_text(scene_text(pair_options, fix_options, package))
+    script.write_text(scene_text(pair_options, fix_options, package, steps, wall))
     out = tmp_path / f"{name}.dump"
     code = f"""
 import json
@@ -133,26 +139,50 @@ def test_vector_loop_matches_scalar_reference(tmp_path, label, pair_options, fix
     assert scalar["f_int[9]"].max() > 0.0, "the scene should exercise plasticity"
 
 
-@pytest.mark.parametrize("viscosity", ["monaghan", "limited"])
-def test_two_threads_match_one(tmp_path, viscosity):
+# (label, pair options, fix options, wall). Summed density is not made for the free
+# surfaces of this scene: the density deficit there pulls the blocks together and the
+# energy balance drifts by 30 % in 40 steps, so its watchdog is off (the test compares
+# threads, not physics). It runs without the wall: at rest on the wall the summed
+# pressure is zero to round-off, and its sign decides whether the wall holds a particle
+# (sph_exlo_mirror.h), so the round-off of any change of the order of the sums moves
+# whole image layers (1 vs 2 threads: 0.45 relative after one step, as on main before
+# density summation was threaded; without the wall 2e-13 after 100 steps)
+THREADED_OPTIONS = [
+    ("monaghan", "viscosity monaghan", "", True),
+    ("limited", "viscosity limited", "", True),
+    ("density summation", "viscosity limited density summation", "energy_check off", False),
+    ("correction conservative", "viscosity limited correction conservative", "", True),
+    ("correction full", "viscosity limited correction full", "", True),
+]
+
+
+@pytest.mark.parametrize("label,pair_options,fix_options,wall", THREADED_OPTIONS,
+                         ids=[o[0] for o in THREADED_OPTIONS])
+def test_two_threads_match_one(tmp_path, label, pair_options, fix_options, wall):
     """package omp 1 against package omp 2 on one rank. Bound 1e-12 relative. The pair
     style's counters show that the vector loop ran on 1 and on 2 threads, and so did every
-    per-atom loop of the step (the pair's: sums, brackets, wall holds, rates; the fix's:
-    predictor, corrector, signal speeds); a plugin built without OpenMP
-    (SPHEXLO_OPENMP=OFF) runs one thread, and the test says so."""
+    per-atom loop of the step (the pair's: sums, brackets, wall holds, rates, and the
+    pairs of density summation and of the moment matrices; the fix's: predictor,
+    corrector, signal speeds); a plugin built without OpenMP (SPHEXLO_OPENMP=OFF) runs one
+    thread, and the test says so. Density summation and the moment matrices add the
+    shares of neighbours per thread, so their sums differ in the last bits."""
     one, (v_one, _s, threads_one, atoms_one, fix_one) = run_counted(
-        tmp_path, "one", f"viscosity {viscosity}", package="package omp 1")
+        tmp_path, "one", pair_options, fix_options, package="package omp 1", wall=wall)
     two, (v_two, _s, threads_two, atoms_two, fix_two) = run_counted(
-        tmp_path, "two", f"viscosity {viscosity}", package="package omp 2")
-    assert v_one > 0 and v_two > 0 and threads_one == 1
+        tmp_path, "two", pair_options, fix_options, package="package omp 2", wall=wall)
     assert atoms_one == 1 and fix_one == 1, (atoms_one, fix_one)
-    if threads_two == 1:
-        pytest.fail("package omp 2 ran the pair loop on one thread: is the plugin built with OpenMP?")
-    assert threads_two == 2
+    if "conservative" in label:
+        # the corrected kernel gradient runs the scalar loop (one thread) only
+        assert v_one == 0 and v_two == 0
+    else:
+        assert v_one > 0 and v_two > 0 and threads_one == 1
+        if threads_two == 1:
+            pytest.fail("package omp 2 ran the pair loop on one thread: is the plugin built with OpenMP?")
+        assert threads_two == 2
     assert atoms_two == 2 and fix_two == 2, (
         f"a per-atom loop ran on fewer threads than the rank has: pair {atoms_two}, fix {fix_two}")
     diff = max_relative_difference(one, two)
-    print(f"{viscosity}: 1 vs 2 threads max relative difference {diff:.3e}")
+    print(f"{label}: 1 vs 2 threads max relative difference {diff:.3e}")
     assert diff <= 1e-12
 
 
