@@ -469,7 +469,8 @@ void PairSPHExlo::mirror_pairs(const Viscosity &visc)
       acc.finish(own_sums(i));
       if (wall.normal_force) wall.normal_force[i] += wall.side * fwall[wall.axis];
     };
-    atom_loops.for_each(nall, [&](int i) {
+    // (the pairs gather in the layers next to the wall: split by their number)
+    atom_loops.for_each_balanced(nall, mirror_first.data(), [&](int i) {
       for (int k = mirror_first[i]; k < mirror_first[i + 1]; k++) {
         const int n = mirror_slot[k];
         interact(i, mirror_order[n].j, &mirror_force[3 * static_cast<std::size_t>(n)]);

@@ -61,6 +61,37 @@ class AtomLoops {
     record(1);
   }
 
+  // body(i) for i = 0 .. n-1, each thread a contiguous range of about the same work, where
+  // work_before[i] (n + 1 entries, nondecreasing) is the work of the atoms before i: for
+  // loops whose work gathers in some atoms (the pairs with the images of a wall, all in
+  // the layers next to it), which an even split of the atoms would give to one thread
+  template <class Body> void for_each_balanced(int n, const int *work_before, const Body &body)
+  {
+#if defined(_OPENMP)
+    if (nthreads > 1) {
+      int ran = 1;
+#pragma omp parallel num_threads(nthreads)
+      {
+        const int t = omp_get_thread_num(), count = omp_get_num_threads();
+#pragma omp single nowait
+        ran = count;
+        const long total = work_before[n];
+        auto start = [&](int part) {
+          const long target = total * part / count;
+          return static_cast<int>(std::lower_bound(work_before, work_before + n, target) -
+                                  work_before);
+        };
+        const int first = t == 0 ? 0 : start(t), last = t == count - 1 ? n : start(t + 1);
+        for (int i = first; i < last; i++) body(i);
+      }
+      record(ran);
+      return;
+    }
+#endif
+    for (int i = 0; i < n; i++) body(i);
+    record(1);
+  }
+
   // a loop of the caller's own ran on this many threads
   void note_threads(int ran)
   {
