@@ -17,6 +17,7 @@
 // fix sph/exlo (sph_exlo_stress_update.h).
 
 #include "pair_sph_exlo.h"
+#include "pair_sph_exlo_scatter.h"
 
 #include "atom.h"
 #include "citeme.h"
@@ -614,80 +615,6 @@ double PairSPHExlo::mass_of(int i) const
 }
 
 /* ----------------------------------------------------------------------
-   the pairs (i, j) of the half list within a body, with what each adds to a
-   per-atom sum of width doubles: start_atom(i, to_i) before the neighbours of
-   i, then visit(i, j, to_i, to_j), with to_j = nullptr where j takes no share
-   (a ghost with newton off). One thread adds into target in the order of the
-   list. With threads, each takes a contiguous part of the list and adds the
-   shares of its atoms i into target (each i is in the part of one thread) and
-   those of their neighbours j into records of its own, which are then added
-   to target atom by atom, thread by thread: the order of the sums then
-   depends on the number of threads, as in the vector pair loop.
-------------------------------------------------------------------------- */
-
-template <class StartAtom, class Visit>
-void PairSPHExlo::scatter_pairs(int width, double *target, const StartAtom &start_atom,
-                                const Visit &visit)
-{
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int newton_pair = force->newton_pair;
-  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
-  auto row = [width](double *base, int k) {
-    return base + static_cast<size_t>(k) * width;
-  };
-  // the list entries [first, last), the shares of j into share_of(j)
-  auto pairs = [&](int first, int last, const auto &share_of) {
-    for (int ii = first; ii < last; ii++) {
-      const int i = ilist[ii];
-      double *to_i = row(target, i);
-      start_atom(i, to_i);
-      const int *jlist = firstneigh[i];
-      const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        visit(i, j, to_i, (newton_pair || j < nlocal) ? share_of(j) : nullptr);
-      }
-    }
-  };
-  const int nthreads = loop_threads();
-  if (nthreads == 1) {
-    pairs(0, inum, [&](int j) {
-      return row(target, j);
-    });
-    atom_loops.note_threads(1);
-    return;
-  }
-#if defined(_OPENMP)
-  scatter_records.reserve(nthreads, atom->nmax, width);
-  auto part = [nthreads](int count, int t) {
-    return static_cast<int>(static_cast<long>(count) * t / nthreads);
-  };
-  int ran = nthreads;
-#pragma omp parallel num_threads(nthreads)
-  {
-    const int t = omp_get_thread_num();
-#pragma omp single nowait
-    ran = omp_get_num_threads();
-    RecordArray &own = scatter_records.of(t);
-    own.zero(nall);
-    pairs(part(inum, t), part(inum, t + 1), [&](int j) {
-      return own.row(j);
-    });
-#pragma omp barrier
-    for (int k = part(nall, t); k < part(nall, t + 1); k++) {
-      double *to = row(target, k);
-      for (int s = 0; s < nthreads; s++) {
-        const double *share = scatter_records.of(s).row(k);
-        for (int c = 0; c < width; c++) to[c] += share[c];
-      }
-    }
-  }
-  atom_loops.note_threads(ran);
-#endif
-}
-
-/* ----------------------------------------------------------------------
    density by summation rho_i = sum_j m_j W_ij (self term included), with the
    mirror images of the walls, for owned atoms and then their ghosts
 ------------------------------------------------------------------------- */
@@ -717,13 +644,13 @@ void PairSPHExlo::sum_density()
       if (walls[w].distance(x[i]) < support && wall_holds[w][i])
         to_i[0] += mass_of(i) * kern.w(mirror_distance(walls[w], x[i], x[i]));
   };
-  auto pair = [&](int i, int j, double *to_i, double *to_j) {
+  auto pair = [&](int i, int j, double *to_i, double *to_j, bool share_j) {
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double rsq = dx * dx + dy * dy + dz * dz;
     if (rsq >= cutoff_sq) return;
     const double w = kern.w(std::sqrt(rsq));
     to_i[0] += mass_of(j) * w;
-    if (to_j) to_j[0] += mass_of(i) * w;
+    if (share_j) to_j[0] += mass_of(i) * w;
     for (std::size_t w = 0; w < walls.size(); w++) {
       const MirrorPlane &wall = walls[w];
       if (wall.distance(x[i]) >= support || wall.distance(x[j]) >= support) continue;
@@ -733,7 +660,7 @@ void PairSPHExlo::sum_density()
       if (to_j) to_j[0] += mass_of(i) * wm;    // image of i seen by j
     }
   };
-  scatter_pairs(1, rho_sum, self_images, pair);
+  scatter_pairs(ScatterRows{rho_sum, 1}, true, self_images, pair);
   if (newton_pair) {
     comm_stage = STAGE_DENSITY;
     comm->reverse_comm(this, 1);
@@ -836,13 +763,13 @@ void PairSPHExlo::correction_matrices()
   };
 
   scatter_pairs(
-      9, kmat[0],
+      ScatterRows{kmat[0], 9}, true,
       [](int, double *) {
       },
-      [&](int i, int j, double *to_i, double *to_j) {
+      [&](int i, int j, double *to_i, double *to_j, bool share_j) {
         const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
         moment(to_i, mass_of(j), del);
-        if (to_j) moment(to_j, mass_of(i), del);
+        if (share_j) moment(to_j, mass_of(i), del);
       });
   // the mirrors of the walls, as mirror_pairs sees them: the image of j acts on i
   for (std::size_t w = 0; w < walls.size(); w++) {

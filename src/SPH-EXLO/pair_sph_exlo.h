@@ -35,6 +35,8 @@ class SPHExloContact;
 // The SPH sums of solid mechanics over a half neighbour list. The per-atom state is
 // owned by fix sph/exlo (read here through its per-atom array, never written); the
 // rates of each evaluation go into a ParticleRates that the fix reads through extract().
+struct ScatterSums;
+
 class PairSPHExlo : public Pair {
  public:
   PairSPHExlo(class LAMMPS *);
@@ -177,6 +179,7 @@ class PairSPHExlo : public Pair {
                          const SPHExlo_NS::RecordArray &sums) const;
   void reduce_sums(int nthreads, int first, int last);
   // the sums of atom i in the storage of the pair style
+  friend struct ScatterSums;
   SPH_EXLO_PAIR_INLINE SPHExlo_NS::AtomSums own_sums(int i) const
   {
     SPHExlo_NS::AtomSums sums;
@@ -194,8 +197,10 @@ class PairSPHExlo : public Pair {
   void sum_density();
   // the pairs of the half list with a scatter to j, on the threads of the rank
   SPHExlo_NS::PairAccumulators scatter_records;    // per thread and atom: the shares of j
-  template <class StartAtom, class Visit>
-  void scatter_pairs(int width, double *target, const StartAtom &start_atom, const Visit &visit);
+  // (pair_sph_exlo_scatter.h)
+  template <class Rows, class StartAtom, class Visit>
+  void scatter_pairs(const Rows &rows, bool threaded, const StartAtom &start_atom,
+                     const Visit &visit);
   void correction_matrices();
   static double correction_norm(const double *K);
   static constexpr double MAX_CORRECTION = 2.0;    // largest |K|: that of a plane free surface

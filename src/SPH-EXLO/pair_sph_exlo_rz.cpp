@@ -45,6 +45,7 @@
 // corner of the axis and an anvil has a full support as well.
 
 #include "pair_sph_exlo_rz.h"
+#include "pair_sph_exlo_scatter.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -284,36 +285,31 @@ void PairSPHExloRZ::real_pairs_rz(const Viscosity &visc)
   const double *rmass = atom->rmass;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const double h = kern.h;
-  const double cutoff_sq = 4.0 * h * h;
+  const double cutoff_sq = 4.0 * kern.h * kern.h;
+  const bool tally = per_pair_tally();
 
-  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const PairSide a = side_rz(i);
-    const AtomSums sums_i = own_sums(i);
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0};
-      const double rsq = del[0] * del[0] + del[1] * del[1];
-      if (rsq >= cutoff_sq) continue;
-      PairRates r;
-      pair_interaction<Axisymmetric, TERMS, Viscosity, K>(kern, visc, a, side_rz(j), del, rsq, 1.0,
-                                                          0.0, 0, r);
-      const double mi = rmass[i], mj = rmass[j];
-      const double mm = mi * mj;
-      double fi[3] = {0.0, 0.0, 0.0};
-      add_pair_side<Axisymmetric, TERMS>(sums_i, true, {mj, mj}, mm, del, r, fi);
-      // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
-      if (newton_pair || j < nlocal)
-        add_pair_side<Axisymmetric, TERMS>(own_sums(j), false, {mi, mi}, mm, del, r, fi);
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fi[0], fi[1], 0.0, del[0], del[1], 0.0);
-    }
-  }
+  auto pair = [&](int i, int j, const AtomSums &to_i, const AtomSums &to_j, bool share_j) {
+    const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0};
+    const double rsq = del[0] * del[0] + del[1] * del[1];
+    if (rsq >= cutoff_sq) return;
+    PairRates r;
+    pair_interaction<Axisymmetric, TERMS, Viscosity, K>(kern, visc, side_rz(i), side_rz(j), del,
+                                                        rsq, 1.0, 0.0, 0, r);
+    const double mi = rmass[i], mj = rmass[j];
+    const double mm = mi * mj;
+    double fi[3] = {0.0, 0.0, 0.0};
+    add_pair_side<Axisymmetric, TERMS>(to_i, true, {mj, mj}, mm, del, r, fi);
+    // for j: grad_j W_ji = -g and v_j - v_i = -dv, so the products are the same
+    if (share_j) add_pair_side<Axisymmetric, TERMS>(to_j, false, {mi, mi}, mm, del, r, fi);
+    if (tally)
+      ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fi[0], fi[1], 0.0, del[0], del[1], 0.0);
+  };
+  // a tally of the virial or of per-atom quantities pair by pair runs on one thread (the
+  // pair energy is zero: its global tally adds nothing)
+  const auto no_start = [](int, const AtomSums &) {
+  };
+  scatter_pairs(ScatterSums{this, sum_layout(true, TERMS)}, !tally, no_start, pair);
+  if (!tally) last_loop_threads = loop_threads();    // extract("sph/exlo:loop_threads")
 }
 
 /* ----------------------------------------------------------------------

@@ -315,3 +315,58 @@ def test_two_ranks_agree_with_one(tmp_path):
         line = [l for l in out.splitlines() if l.startswith("TAYLOR")][0].split()
         lines[nprocs] = (float(line[2]), float(line[4]))
     assert lines[1] == lines[2]
+
+
+def test_two_threads_agree_with_one(tmp_path):
+    """The Taylor example at refine 1 for 200 steps with package omp 1 and 2: the real
+    pairs run on both threads (the fewest threads of a per-atom loop of the pair, extract
+    "sph/exlo:atom_threads", is 2), and the final positions and velocities agree to 1e-12
+    relative (their shares of neighbours are added per thread: the sums differ in the
+    order of additions only)."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    from conftest import REPO
+    from sphexlo.dumps import read_dump
+
+    example = os.path.join(REPO, "examples", "taylor-rz")
+    text = open(os.path.join(example, "in.taylor-rz")).read()
+    text = (text.replace("format float %.8g", "format float %.17g")
+            .replace("../../potentials/", os.path.join(REPO, "potentials") + "/"))
+    # the threads are read after the run of the example, before its closing run 0
+    # (whose set-up tallies the virial pair by pair, on one thread)
+    run = "run             ${nsteps}\n"
+    assert run in text
+    script, rest = tmp_path / "in.taylor-rz", tmp_path / "in.rest"
+    script.write_text(text[:text.index(run) + len(run)])
+    rest.write_text(text[text.index(run) + len(run):])
+    results = {}
+    for threads in (1, 2):
+        dump = tmp_path / f"t{threads}.dump"
+        code = f"""
+import json
+import sphexlo
+lmp = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite", "-pk", "omp", "{threads}",
+                              "-var", "nsteps", "200", "-var", "dumpfile", {str(dump)!r}])
+lmp.file({str(script)!r})
+print("THREADS", json.dumps(lmp.extract_pair("sph/exlo:atom_threads")))
+lmp.file({str(rest)!r})
+lmp.close()
+"""
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              timeout=600, cwd=tmp_path)
+        assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+        line = next(l for l in proc.stdout.splitlines() if l.startswith("THREADS "))
+        results[threads] = (json.loads(line.split()[1]), read_dump(dump, packed=False))
+    assert results[1][0] == 1
+    assert results[2][0] == 2, "package omp 2 ran a per-atom loop of sph/exlo/rz on one thread"
+    a, b = results[1][1], results[2][1]
+    order_a, order_b = np.argsort(a["id"]), np.argsort(b["id"])
+    worst = 0.0
+    for name in ("x", "y", "vx", "vy"):
+        scale = max(np.abs(a[name]).max(), np.abs(b[name]).max())
+        worst = max(worst, np.abs(a[name][order_a] - b[name][order_b]).max() / scale)
+    print(f"rz Taylor, 1 vs 2 threads: max relative difference {worst:.3e}")
+    assert worst <= 1e-12
