@@ -329,16 +329,35 @@ void PairSPHExlo::vector_pairs(const Viscosity &visc, int first, int last, Recor
 
 void PairSPHExlo::reduce_sums(int nthreads, int first, int last)
 {
+  // the summed fields of the records, then atom by atom: each record is read once (a
+  // pass per field would read its cache lines once per field)
+  struct Part {
+    double *storage;
+    int offset, width;
+    bool max;
+  };
+  Part parts[SUM_FIELDS];
+  int nparts = 0;
+  for (int f = 0; f < SUM_FIELDS; f++)
+    if (record_layout.offset[f] >= 0)
+      parts[nparts++] = {sum_storage[f], record_layout.offset[f], SUM_TABLE[f].width,
+                         SUM_TABLE[f].combine == Combine::MAX};
   for (int t = 0; t < nthreads; t++) {
     const RecordArray &sums = accumulators.of(t);
-    for_each_field([&](auto f) SPH_EXLO_LAMBDA_INLINE {
-      constexpr int F = decltype(f)::value;
-      const int offset = record_layout.offset[F];
-      if (offset < 0) return;
-      double *storage = sum_storage[F];
-      for (int i = first; i < last; i++)
-        combine_row<F>(storage + static_cast<size_t>(i) * SUM_TABLE[F].width, sums.row(i) + offset);
-    });
+    for (int i = first; i < last; i++) {
+      const double *s = sums.row(i);
+      for (int p = 0; p < nparts; p++) {
+        const Part &part = parts[p];
+        double *to = part.storage + static_cast<size_t>(i) * part.width;
+        const double *from = s + part.offset;
+        if (part.max) {
+          for (int k = 0; k < part.width; k++)
+            if (from[k] > to[k]) to[k] = from[k];
+        } else {
+          for (int k = 0; k < part.width; k++) to[k] += from[k];
+        }
+      }
+    }
   }
 }
 
