@@ -656,8 +656,8 @@ void PairSPHExlo::sum_density()
       if (wall.distance(x[i]) >= support || wall.distance(x[j]) >= support) continue;
       if (!wall_holds[w][i] || !wall_holds[w][j]) continue;
       const double wm = kern.w(mirror_distance(wall, x[i], x[j]));
-      to_i[0] += mass_of(j) * wm;              // image of j seen by i
-      if (to_j) to_j[0] += mass_of(i) * wm;    // image of i seen by j
+      to_i[0] += mass_of(j) * wm;                 // image of j seen by i
+      if (share_j) to_j[0] += mass_of(i) * wm;    // image of i seen by j
     }
   };
   scatter_pairs(ScatterRows{rho_sum, 1}, true, self_images, pair);

@@ -31,12 +31,11 @@ PairStyle(sph/exlo,PairSPHExlo);
 namespace LAMMPS_NS {
 
 class SPHExloContact;
+struct ScatterSums;    // pair_sph_exlo_scatter.h
 
 // The SPH sums of solid mechanics over a half neighbour list. The per-atom state is
 // owned by fix sph/exlo (read here through its per-atom array, never written); the
 // rates of each evaluation go into a ParticleRates that the fix reads through extract().
-struct ScatterSums;
-
 class PairSPHExlo : public Pair {
  public:
   PairSPHExlo(class LAMMPS *);
