@@ -41,6 +41,7 @@
 #include "update.h"
 
 #include "sph_exlo_args.h"
+#include "sph_exlo_compatible_energy.h"
 #include "sph_exlo_guards.h"
 #include "sph_exlo_state.h"
 #include "sph_exlo_stress_update.h"
@@ -424,12 +425,13 @@ void FixSPHExlo::staggered_stress_update()
     const Material &mat = material(type[i]);
     const double *L = rates->vgrad[i];
     s[State::DRHO] = rates->drho[i];
-    s[State::DENERGY] = rates->denergy[i];
     for (int k = 0; k < 9; k++) s[State::VGRAD + k] = L[k];
     for (int k = 0; k < 3; k++) s[State::XSPH + k] = rates->xsph[i][k];
     s[State::STRAIN_RATE] = StressUpdate::equivalent_strain_rate(L);
     s[State::RHO] = rates->rho_sum ? rates->rho_sum[i] : s[State::RHO_START] + dt * s[State::DRHO];
-    if (energy_on) s[State::ENERGY] = s[State::ENERGY_START] + dt * s[State::DENERGY];
+    // the energy the pressure of the force evaluation sees; the step's energy comes from
+    // the work of its kicks in final_integrate, with the rate kept in State::DENERGY
+    if (energy_on) s[State::ENERGY] = s[State::ENERGY_START] + dt * rates->denergy[i];
     // the rate at the start deviator: S = S0 + dt dS, i.e. both halves of the corrector
     // with the same rate (return map, plastic strain, failure and EOS as there)
     double dS[6];
@@ -502,6 +504,7 @@ void FixSPHExlo::setup(int /*vflag*/)
     utils::logmesg(lmp, "fix sph/exlo: adaptive time step, cfl {} initial dt {:.6g} dtmin {:.6g}\n",
                    cfl, update->dt, dtmin);
   }
+  integration_energy = 0.0;    // the watchdog's integration error counts from the run's start
   guards->start_run(energy_terms(), energy_floor());
   if (cfl == 0.0) {
     int ilimit = -1;
@@ -626,22 +629,31 @@ void FixSPHExlo::final_integrate()
   double **L = rates->vgrad;
   const bool staggered = integrator == STAGGERED;
 
+  kick_energy.assign(nlocal, 0.0);
   std::atomic<bool> failed{false};
   atom_loops.for_each(nlocal, [&](int i) {
     if (!(mask[i] & groupbit)) return;
     double *s = state[i];
     const double inv_m = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
     if (staggered) {
-      // the second half kick; the energy with the mean of the rates before and after
-      // the stress update (the stress power of the mean stress)
+      // the second half kick, and the energy of the work of both half kicks
+      // (sph_exlo_compatible_energy.h)
+      double a_old[3], a_new[3], v_mid[3], mean_first[3], mean_second[3];
       for (int k = 0; k < dim; k++) {
-        const double a_new = f[i][k] * inv_m;
-        v[i][k] += half_dt * a_new;
-        s[State::ACC + k] = a_new;
+        a_old[k] = s[State::ACC + k];
+        a_new[k] = f[i][k] * inv_m;
+        v_mid[k] = v[i][k];
+        v[i][k] += half_dt * a_new[k];
+        mean_first[k] = 0.5 * (s[State::V_START + k] + v_mid[k]);
+        mean_second[k] = 0.5 * (v_mid[k] + v[i][k]);
+        s[State::ACC + k] = a_new[k];
       }
       if (energy_on) {
-        s[State::ENERGY] = s[State::ENERGY_START] + half_dt * (s[State::DENERGY] + de[i]);
-        s[State::DENERGY] = 0.5 * (s[State::DENERGY] + de[i]);
+        const double first =
+            heating_at(s[State::DENERGY], a_old, mean_first, &s[State::V_START], dim);
+        const double second = heating_at(de[i], a_new, mean_second, v_mid, dim);
+        s[State::ENERGY] = s[State::ENERGY_START] + half_dt * (first + second);
+        s[State::DENERGY] = heating_at(de[i], a_new, v[i], v_mid, dim);
         StressUpdate::equation_of_state(material(type[i]), s);
       }
     } else {
@@ -657,6 +669,7 @@ void FixSPHExlo::final_integrate()
   if (failed)
     for (int i = 0; i < nlocal; i++)
       if (mask[i] & groupbit) check_state(i, "corrector");
+  for (int i = 0; i < nlocal; i++) integration_energy += kick_energy[i];
 }
 
 /* ----------------------------------------------------------------------
@@ -677,20 +690,33 @@ void FixSPHExlo::correct_state(int i, double inv_m)
   const double *rho_sum = rates->rho_sum;    // density by summation, else nullptr
   double *s = state[i];
   {
+    double a_old[3], a_new[3], v_pred[3], mean[3];
     for (int k = 0; k < dim; k++) {
-      const double a_new = f[i][k] * inv_m;
-      v[i][k] = s[State::V_START + k] + half_dt * (s[State::ACC + k] + a_new);
-      s[State::ACC + k] = a_new;
+      a_old[k] = s[State::ACC + k];
+      a_new[k] = f[i][k] * inv_m;
+      v_pred[k] = v[i][k];
+      v[i][k] = s[State::V_START + k] + half_dt * (a_old[k] + a_new[k]);
+      mean[k] = 0.5 * (s[State::V_START + k] + v[i][k]);
+      s[State::ACC + k] = a_new[k];
     }
     // with density by summation the pair style has just summed rho at this state
     if (rho_sum)
       s[State::RHO] = rho_sum[i];
     else
       s[State::RHO] = s[State::RHO_START] + half_dt * (s[State::DRHO] + drho[i]);
-    if (energy_on)
-      s[State::ENERGY] = s[State::ENERGY_START] + half_dt * (s[State::DENERGY] + de[i]);
     s[State::DRHO] = drho[i];
-    s[State::DENERGY] = de[i];
+    if (energy_on) {
+      // the energy of the work both kicks did at the step's mean velocity
+      // (sph_exlo_compatible_energy.h); the part the rates at the evaluation velocities
+      // leave out is tallied for the watchdog
+      const double first = heating_at(s[State::DENERGY], a_old, mean, &s[State::V_START], dim);
+      const double second = heating_at(de[i], a_new, mean, v_pred, dim);
+      s[State::ENERGY] = s[State::ENERGY_START] + half_dt * (first + second);
+      kick_energy[i] = half_dt * (s[State::DENERGY] - first + de[i] - second) / inv_m;
+      s[State::DENERGY] = heating_at(de[i], a_new, v[i], v_pred, dim);
+    } else {
+      s[State::DENERGY] = de[i];
+    }
     for (int k = 0; k < 3; k++) s[State::XSPH + k] = xsph[i][k];
     for (int k = 0; k < 9; k++) s[State::VGRAD + k] = L[i][k];
 
@@ -802,6 +828,7 @@ void FixSPHExlo::end_of_step()
     reduction.add_sum(local[1]);
     reduction.add_sum(local[2]);
     reduction.add_sum(local_wall_work());
+    reduction.add_sum(integration_energy);
   }
   reduction.reduce(world);
   for (auto *member : step_members) member->take_step_values(reduction);
@@ -917,15 +944,17 @@ void FixSPHExlo::reset_dt() {}
 
 SPHExloGuards::EnergyTerms FixSPHExlo::energy_terms()
 {
-  double local[4], global[4];
+  double local[5], global[5];
   local_energies(local);
   local[3] = local_wall_work();
-  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
+  local[4] = integration_energy;
+  MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, world);
   SPHExloGuards::EnergyTerms terms;
   terms.kinetic = global[0];
   terms.internal = global[1];
   terms.contact = global[2];
   terms.wall_work = global[3];
+  terms.integration = global[4];
   return terms;
 }
 
@@ -936,6 +965,7 @@ SPHExloGuards::EnergyTerms FixSPHExlo::energy_terms(const StepReduction &reducti
   terms.internal = reduction.sum(first + 1);
   terms.contact = reduction.sum(first + 2);
   terms.wall_work = reduction.sum(first + 3);
+  terms.integration = reduction.sum(first + 4);
   return terms;
 }
 

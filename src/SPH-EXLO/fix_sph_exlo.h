@@ -94,6 +94,11 @@ class FixSPHExlo : public Fix {
   void staggered_stress_update();
   std::vector<double> positions_end;    // x at the end of the step during the mid-step rates
   void correct_state(int i, double inv_m);
+  // per atom, the kinetic energy the kicks of this step gave beyond the heating rates of
+  // the evaluations (sph_exlo_compatible_energy.h), and this rank's sum since the run
+  // started, which the energy watchdog reads
+  std::vector<double> kick_energy;
+  double integration_energy = 0.0;
   double contact_heat;    // this rank's share of the heat of contact friction (pair
                           // keyword contact); rank 0 holds what a restart file brought
   // the styles whose end of step runs inside this fix's (the walls), found in init()
@@ -130,7 +135,8 @@ class FixSPHExlo : public Fix {
   void local_energies(double local[3]) const;
   double local_wall_work() const;
   // the energy terms of the watchdog, reduced here (set-up and end of run) or read from
-  // the step's reduction at slot first (kinetic, internal, contact, wall work)
+  // the step's reduction at slot first (kinetic, internal, contact, wall work,
+  // integration)
   SPHExloGuards::EnergyTerms energy_terms();
   static SPHExloGuards::EnergyTerms energy_terms(const SPHExlo_NS::StepReduction &, int first);
   double energy_floor();

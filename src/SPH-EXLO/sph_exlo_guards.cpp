@@ -333,14 +333,22 @@ void SPHExloGuards::start_run(const EnergyTerms &terms, double floor)
   energy_warned = false;    // and so does the energy warning
   energy_largest = 0.0;
   energy_largest_step = update->ntimestep;
+  integration_largest = 0.0;
+  integration_largest_step = update->ntimestep;
   energy_checks = 0;
 }
 
 void SPHExloGuards::end_run() const
 {
-  if (energy_active && energy_checks > 0 && comm->me == 0)
-    utils::logmesg(lmp, "{}: energy watchdog: largest drift of the balance {:+.3e} at step {}\n",
-                   cmd, energy_largest, energy_largest_step);
+  if (!energy_active || energy_checks == 0 || comm->me != 0) return;
+  // the integration error is that of the predictor-corrector; the staggered integrator
+  // has none
+  const std::string integration = integration_largest == 0.0
+      ? std::string()
+      : fmt::format("; largest integration error {:+.3e} at step {}", integration_largest,
+                    integration_largest_step);
+  utils::logmesg(lmp, "{}: energy watchdog: largest drift of the balance {:+.3e} at step {}{}\n",
+                 cmd, energy_largest, energy_largest_step, integration);
 }
 
 bool SPHExloGuards::energy_due(bigint step) const
@@ -370,31 +378,54 @@ void SPHExloGuards::check_energy(const EnergyTerms &terms, bigint step)
       {std::fabs(start), std::fabs(terms.wall_work - energy_start.wall_work), energy_floor});
   if (!(scale > 0.0)) return;
   const double drift = (terms.balance() - start) / scale;
+  const double integration = (terms.integration - energy_start.integration) / scale;
   energy_checks++;
   if (!(std::fabs(drift) <= std::fabs(energy_largest))) {
     energy_largest = drift;
     energy_largest_step = step;
   }
+  if (!(std::fabs(integration) <= std::fabs(integration_largest))) {
+    integration_largest = integration;
+    integration_largest_step = step;
+  }
   const double warn_at = energy_mode == ENERGY_DEFAULT ? DEFAULT_WARN : energy_tol;
   const double stop_at = energy_mode == ENERGY_DEFAULT ? DEFAULT_STOP
       : energy_mode == ENERGY_ERROR                    ? energy_tol
                                                        : HUGE_VAL;
-  if (std::fabs(drift) <= warn_at && std::isfinite(drift)) return;
-  const bool stop = !(std::fabs(drift) <= stop_at);
+  // the balance is conserved by the energy update; what the kicks gave beyond the
+  // evaluations' heating is the predictor-corrector's own error, which an amplified
+  // undamped mode makes grow
+  const bool by_integration = !(std::fabs(integration) <= std::fabs(drift));
+  const double measure = by_integration ? integration : drift;
+  if (std::fabs(measure) <= warn_at && std::isfinite(measure)) return;
+  const bool stop = !(std::fabs(measure) <= stop_at);
   const std::string bound = energy_mode == ENERGY_DEFAULT
       ? fmt::format("the watchdog's {} ({} {}; energy_check tol sets the bound, energy_check off "
                     "switches it off)",
                     stop ? "stop bound" : "warning bound", stop ? DEFAULT_STOP : DEFAULT_WARN,
                     stop ? "of the reference" : "of the reference")
       : fmt::format("energy_check {}", energy_tol);
-  const std::string text = fmt::format(
-      "{}: the energy balance drifted by {:+.3g} (relative to {:.6g}) at step {}, above {}: "
-      "kinetic {:.6g}, internal {:.6g}, contact {:.6g}, work on the walls {:.6g}; at the start "
-      "of the run kinetic {:.6g}, internal {:.6g}, contact {:.6g}, work on the walls {:.6g}. "
-      "Energy appearing or vanishing without a cause is a sign of an unstable step (cfl, "
-      "timestep), a viscosity too weak for the impact, or particles passing each other",
-      cmd, drift, scale, step, bound, terms.kinetic, terms.internal, terms.contact, terms.wall_work,
-      energy_start.kinetic, energy_start.internal, energy_start.contact, energy_start.wall_work);
+  const std::string text = by_integration
+      ? fmt::format(
+            "{}: the integration error of the energy reached {:+.3g} (relative to {:.6g}) at step "
+            "{}, "
+            "above {}: the kicks of the predictor-corrector gave {:.6g} of kinetic energy that the "
+            "heating rates of the force evaluations did not take, the energy update took it from "
+            "the internal energy (kinetic {:.6g}, internal {:.6g}). An error that grows like this "
+            "is an undamped mode the predictor-corrector amplifies (no viscosity, or one too weak "
+            "for the flow): a viscosity that damps it, a smaller cfl or integrator staggered",
+            cmd, integration, scale, step, bound, terms.integration - energy_start.integration,
+            terms.kinetic, terms.internal)
+      : fmt::format(
+            "{}: the energy balance drifted by {:+.3g} (relative to {:.6g}) at step {}, above {}: "
+            "kinetic {:.6g}, internal {:.6g}, contact {:.6g}, work on the walls {:.6g}; at the "
+            "start "
+            "of the run kinetic {:.6g}, internal {:.6g}, contact {:.6g}, work on the walls {:.6g}. "
+            "Energy appearing or vanishing without a cause is a sign of an unstable step (cfl, "
+            "timestep), a viscosity too weak for the impact, or particles passing each other",
+            cmd, drift, scale, step, bound, terms.kinetic, terms.internal, terms.contact,
+            terms.wall_work, energy_start.kinetic, energy_start.internal, energy_start.contact,
+            energy_start.wall_work);
   if (stop) error->all(FLERR, text);
   if (!energy_warned && comm->me == 0) error->warning(FLERR, text + " (warned once per run)");
   energy_warned = true;

@@ -43,8 +43,11 @@ class SPHExloGuards : protected Pointers {
   bool has_mass_reference() const { return reference_checked; }
   // the energy terms the watchdog balances: what fix sph/exlo integrates, and the work
   // the material did on moving walls (fix wall/sph/exlo), which left the body
+  // integration: the kinetic energy the kicks of the predictor-corrector gave beyond
+  // the heating rates of the evaluations since the start of the run
+  // (sph_exlo_compatible_energy.h), not part of the balance
   struct EnergyTerms {
-    double kinetic = 0.0, internal = 0.0, contact = 0.0, wall_work = 0.0;
+    double kinetic = 0.0, internal = 0.0, contact = 0.0, wall_work = 0.0, integration = 0.0;
     double balance() const { return kinetic + internal + contact + wall_work; }
   };
   // the energy at the start of a run, the reference of the energy check, and the
@@ -85,6 +88,8 @@ class SPHExloGuards : protected Pointers {
   double energy_floor = 0.0;
   double energy_largest = 0.0;
   bigint energy_largest_step = 0;
+  double integration_largest = 0.0;    // the integration term, relative as the drift
+  bigint integration_largest_step = 0;
   int energy_checks = 0;    // in this run
 
   // per atom type 0..ntypes: geometric mean of the particle volume (rho0 dx^d or ring

@@ -3,7 +3,8 @@ include(GoogleTest)
 add_executable(sphexlo_unittests
   test_kernel.cpp test_eos.cpp test_strength.cpp test_tensor.cpp test_material.cpp test_failure.cpp
   test_mirror.cpp test_stress_update.cpp test_pair_interaction.cpp test_material_fuzz.cpp
-  test_friction.cpp test_pair_block.cpp test_footprint.cpp test_pair_sums.cpp)
+  test_friction.cpp test_pair_block.cpp test_footprint.cpp test_pair_sums.cpp
+  test_compatible_energy.cpp)
 target_link_libraries(sphexlo_unittests PRIVATE sphexlo_core GTest::gtest GTest::gtest_main)
 # the shipped material files are read from the source tree
 target_compile_definitions(sphexlo_unittests PRIVATE SPHEXLO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

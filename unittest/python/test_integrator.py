@@ -33,10 +33,12 @@ def energy(lmp):
 
 
 def test_staggered_integrator_does_not_amplify_an_undamped_elastic_flow(lmp):
-    """1000 steps without viscosity. The staggered integrator keeps the total energy within
-    0.2 % (measured +0.11 %: the round-off of the map and the hypoelastic law over large
-    strains); the predictor-corrector gains more than 10 % (measured +18 %, a growth of
-    order (omega dt)^4 per step), which its own watchdog, switched off here, would stop."""
+    """1000 steps without viscosity. The staggered integrator takes the energy of a step
+    from the work of its kicks (sph_exlo_compatible_energy.h), so the total energy changes
+    by round-off only: bound 1e-10, measured 3e-15 (a few thousand operations per particle
+    and step, each with a relative error of 1e-16). The predictor-corrector gains more than
+    10 % (measured +18 %, a growth of order (omega dt)^4 per step), which its own watchdog,
+    switched off here, would stop."""
     free_block(lmp, "staggered")
     e0 = energy(lmp)
     lmp.command("run 1000")
@@ -49,9 +51,29 @@ def test_staggered_integrator_does_not_amplify_an_undamped_elastic_flow(lmp):
         pc = energy(other) / e0 - 1.0
     finally:
         other.close()
-    print(f"energy change over 1000 steps: staggered {staggered:+.4%}, pc {pc:+.4%}")
-    assert abs(staggered) < 2.0e-3
+    print(f"energy change over 1000 steps: staggered {staggered:+.3e}, pc {pc:+.4%}")
+    assert abs(staggered) < 1.0e-10
     assert pc > 0.1
+
+
+def test_staggered_integrator_keeps_the_energy_with_the_limited_viscosity(lmp):
+    """Issue 23, item 7: the limited viscosity switches on and off with the reconstructed
+    velocity, and the heating of the first kick came from a force that was never applied
+    (the rates of the mid-step evaluation), so the block gained +0.69 % in 1000 steps at
+    cfl 0.3 (+1.08 % in 5000). With the heating taken at the kicks' mean velocity the total
+    changes by round-off (bound 1e-10 as above; measured 1e-15), while the kinetic energy
+    follows the same path as before to 0.1 % (0.027933 against 0.027912 J at step 1000)."""
+    free_block(lmp, "staggered", viscosity="limited")
+    e0 = energy(lmp)
+    lmp.command("run 1000")
+    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
+    kinetic = lmp.extract_fix("int", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, 0)
+    change = energy(lmp) / e0 - 1.0
+    print(f"limited viscosity, 1000 steps: energy change {change:+.3e}, kinetic {kinetic:.6g} J")
+    assert abs(change) < 1.0e-10
+    # the block still turns most of its kinetic energy into strain energy: the flow is the
+    # same, only its energy bookkeeping changed
+    assert kinetic == pytest.approx(0.02791, rel=5.0e-3)
 
 
 @pytest.mark.parametrize("integrator", ["staggered", "pc"])
