@@ -4,8 +4,9 @@ in every example, run at its smallest size, one at a time, on one core.
     python bench/watchdog_drift.py [--out bench/results/watchdog_drift.md]
 
 Each run's log has the line 'fix sph/exlo: energy watchdog: largest drift of the
-balance X at step S' (one per run command; the largest is kept) and any watchdog
-warning. The table goes into doc/src/extremes.rst."""
+balance X at step S; largest integration error Y at step T' (one per run command; the
+largest of each is kept) and any watchdog warning. The table goes into
+doc/src/extremes.rst."""
 
 import argparse
 import os
@@ -35,6 +36,7 @@ CASES = [
 ]
 
 DRIFT = re.compile(r"energy watchdog: largest drift of the balance (\S+) at step (\d+)")
+INTEGRATION = re.compile(r"largest integration error (\S+) at step (\d+)")
 
 
 def run(folder, script, variables):
@@ -50,26 +52,32 @@ def run(folder, script, variables):
     out = proc.stdout + proc.stderr
     drifts = [(float(d), int(s)) for d, s in DRIFT.findall(out)]
     worst = max(drifts, key=lambda d: abs(d[0])) if drifts else (float("nan"), -1)
-    warnings = sum("energy balance drifted" in line for line in out.splitlines())
+    errors = [(float(d), int(s)) for d, s in INTEGRATION.findall(out)]
+    integration = max(errors, key=lambda d: abs(d[0])) if errors else (0.0, -1)
+    warnings = sum("energy balance drifted" in line or "integration error of the energy" in line
+                   for line in out.splitlines())
     steps = re.findall(r"Loop time of \S+ on \d+ procs for (\d+) steps with (\d+) atoms", out)
     nsteps = sum(int(s) for s, _ in steps)
     natoms = steps[0][1] if steps else "?"
     off = "watchdog is off" in out
-    return proc.returncode, worst, warnings, nsteps, natoms, wall, off
+    return proc.returncode, worst, integration, warnings, nsteps, natoms, wall, off
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", help="write the markdown table to this file")
     args = parser.parse_args()
-    rows = ["| example | variables | particles | steps | largest drift | at step | warnings | rc |",
-            "|---|---|---|---|---|---|---|---|"]
+    rows = ["| example | variables | particles | steps | largest drift | at step "
+            "| largest integration error | at step | warnings | rc |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
     for folder, script, variables in CASES:
-        rc, (drift, step), warnings, nsteps, natoms, wall, off = run(folder, script, variables)
+        rc, (drift, step), (error, error_step), warnings, nsteps, natoms, wall, off = run(
+            folder, script, variables)
         shown = " ".join(f"{k}={v}" for k, v in variables.items()) or "(defaults)"
         drift_text = "off" if off else f"{drift:+.2e}"
+        error_text = "off" if off else f"{error:+.2e}"
         rows.append(f"| {folder}/{script} | {shown} | {natoms} | {nsteps} | {drift_text} | {step} "
-                    f"| {warnings} | {rc} |")
+                    f"| {error_text} | {error_step} | {warnings} | {rc} |")
         print(rows[-1], f"({wall:.0f} s)", flush=True)
     text = "\n".join(rows) + "\n"
     if args.out:

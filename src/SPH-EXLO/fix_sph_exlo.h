@@ -103,8 +103,9 @@ class FixSPHExlo : public Fix {
                           // keyword contact); rank 0 holds what a restart file brought
   // the styles whose end of step runs inside this fix's (the walls), found in init()
   std::vector<SPHExlo_NS::StepMember *> step_members;
-  // kinetic, internal and contact energy and contact heat, reduced once per output step
-  double output_sums[4] = {0.0, 0.0, 0.0, 0.0};
+  // kinetic, internal and contact energy, contact heat and the integration error of
+  // the energy, reduced once per output step
+  double output_sums[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   bigint output_sums_step = -1;    // the step they were reduced at, -1: stale
 
   void initialize_new_atoms();

@@ -137,20 +137,19 @@ def test_conservative_correction_conserves_energy_and_momentum(tmp_path):
     """Conservation of correction conservative (Bonet & Lok 1999): the pair force is
     antisymmetric, so the total momentum stays at its initial zero to round-off
     (1e-12 of the momentum scale m_total * 1 m/s); its work is the stress power of the
-    corrected gradient, so kinetic + internal energy change only by the time
-    integration error: at cfl 0.3 by no more than the plain scheme's on the same block
-    (measured: 3.5e-3 against 5.6e-3), falling by more than ten times at cfl 0.1 (an
-    error of the integrator, second order in the step); correction full, which corrects
-    the rates but not the force, drifts by more (6.3e-2)."""
+    corrected gradient, and the energy update takes the work of the kicks
+    (sph_exlo_compatible_energy.h), so kinetic + internal energy change by round-off only,
+    as in the plain scheme (bound 1e-12; measured 1.3e-15 for both). correction full
+    corrects the rates but not the force, so its heating is not the work of its force and
+    the energy drifts (measured 4.6e-2; bound 1e-3, far above round-off)."""
     cons = oscillating_block(tmp_path, "cons", "correction conservative")
-    fine = oscillating_block(tmp_path, "fine", "correction conservative", steps=1200, cfl=0.1)
     plain = oscillating_block(tmp_path, "plain", "")
     full = oscillating_block(tmp_path, "full", "correction full")
     mtotal = 343 * 7.85e-6
     assert np.abs(cons[:, 2:5]).max() < 1e-12 * mtotal
     drift = lambda rows: np.abs(rows[:, 1] / rows[0, 1] - 1.0).max()
-    print(f"energy drift: conservative {drift(cons):.3e} (cfl 0.1: {drift(fine):.3e}), "
-          f"plain {drift(plain):.3e}, full {drift(full):.3e}")
-    assert drift(cons) <= drift(plain)
-    assert drift(fine) < 0.1 * drift(cons)
-    assert drift(full) > 5.0 * drift(cons)
+    print(f"energy drift: conservative {drift(cons):.3e}, plain {drift(plain):.3e}, "
+          f"full {drift(full):.3e}")
+    assert drift(cons) < 1.0e-12
+    assert drift(plain) < 1.0e-12
+    assert drift(full) > 1.0e-3

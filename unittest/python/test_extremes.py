@@ -138,14 +138,17 @@ def test_too_large_fixed_step_past_the_guard_stops_with_a_message(tmp_path, dt):
     """With the time-step guard relaxed (cfl_limit 100, warn) the run blows up; it must
     still stop with a LAMMPS error naming the atom, the step and the quantity (negative
     density, a wall crossed, a non-finite value, a particle torn from all its
-    neighbours), or the default energy watchdog naming
-    the step and the energy terms, before any NaN reaches the thermo output."""
+    neighbours), or the default energy watchdog naming the step and the energy terms
+    (the balance, or the integration error of the energy, which the energy update takes
+    from the internal energy), before any NaN reaches the thermo output."""
     script = taylor_with(tmp_path, f"timestep {dt}\nfix int all sph/exlo cfl_limit 100 warn")
     with pytest.raises(RuntimeError) as info:
         run_lmp(str(script), {"dumpfile": tmp_path / "d"}, workdir=tmp_path)
     text = str(info.value)
     per_atom = (("ERROR on proc 0: fix" in text or "ERROR on proc 0: pair_style" in text)
                 and "atom" in text and "at step" in text)
-    watchdog = "ERROR: fix sph/exlo: the energy balance drifted by +" in text and "at step" in text
+    watchdog = ("ERROR: fix sph/exlo: the energy balance drifted by +" in text
+                or "ERROR: fix sph/exlo: the integration error of the energy reached +" in text
+                ) and "at step" in text
     assert per_atom or watchdog
     assert "nan" not in text.lower().split("error")[0]

@@ -32,28 +32,39 @@ def energy(lmp):
     return lmp.extract_fix("int", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, 2)
 
 
+def integration_error(lmp):
+    from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR
+    return lmp.extract_fix("int", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR, 6)
+
+
 def test_staggered_integrator_does_not_amplify_an_undamped_elastic_flow(lmp):
-    """1000 steps without viscosity. The staggered integrator takes the energy of a step
-    from the work of its kicks (sph_exlo_compatible_energy.h), so the total energy changes
-    by round-off only: bound 1e-10, measured 3e-15 (a few thousand operations per particle
-    and step, each with a relative error of 1e-16). The predictor-corrector gains more than
-    10 % (measured +18 %, a growth of order (omega dt)^4 per step), which its own watchdog,
-    switched off here, would stop."""
+    """1000 steps without viscosity. Both integrators take the energy of a step from the
+    work of its kicks (sph_exlo_compatible_energy.h), so the total energy changes by
+    round-off only: bound 1e-10, measured 3e-16 and 7e-16 (a few thousand operations per
+    particle and step, each with a relative error of 1e-16). The predictor-corrector
+    amplifies the undamped flow: its integration error f_ID[7], the kinetic energy its
+    kicks gave beyond the heating rates, passes the watchdog's warning bound of 5 % of the
+    energy (measured 8.7 %, a growth of order (omega dt)^4 per step that the watchdog,
+    switched off here, stops at 25 %), while the staggered integrator has none."""
     free_block(lmp, "staggered")
     e0 = energy(lmp)
     lmp.command("run 1000")
     staggered = energy(lmp) / e0 - 1.0
+    assert integration_error(lmp) == 0.0
     other = sphexlo.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     try:
         free_block(other, "pc", fix_options="energy_check off")
         e0 = energy(other)
         other.command("run 1000")
         pc = energy(other) / e0 - 1.0
+        pc_integration = integration_error(other) / e0
     finally:
         other.close()
-    print(f"energy change over 1000 steps: staggered {staggered:+.3e}, pc {pc:+.4%}")
+    print(f"energy change over 1000 steps: staggered {staggered:+.3e}, pc {pc:+.3e}; "
+          f"integration error of pc {pc_integration:+.4f}")
     assert abs(staggered) < 1.0e-10
-    assert pc > 0.1
+    assert abs(pc) < 1.0e-10
+    assert pc_integration > 0.05
 
 
 def test_staggered_integrator_keeps_the_energy_with_the_limited_viscosity(lmp):

@@ -202,7 +202,9 @@ def test_mdanalysis_reads_the_taylor_dumps(tmp_path, script, dx, dimension, t_en
 
     printed = taylor_line(scene.log)
     result = analysis.taylor_metrics(str(dump), dx, dimension=dimension)
-    assert result["length"] == pytest.approx(length, abs=1e-6 * dx)
+    # the dump's 8 digits, 1e-7 of the scale as above (the 1e-6 dx of before, 3.8e-10, was
+    # below the 5e-10 a dumped coordinate of 0.0234 m can be rounded by)
+    assert result["length"] == pytest.approx(length, abs=1e-7 * length)
     assert result["length"] * 1e3 == pytest.approx(printed["length_mm"], abs=1e-3)
     assert result["footprint"] * 1e3 == pytest.approx(printed["footprint_mm"], abs=1e-3)
     if dimension == 3:

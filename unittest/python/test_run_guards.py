@@ -126,11 +126,13 @@ def test_a_stable_fixed_step_passes(lmp):
 
 
 def test_energy_check_stops_a_run_whose_energy_drifts(lmp):
-    # an unstable step (warned only) lets the energy grow until the watchdog stops it
+    # an unstable step (warned only) lets the kinetic energy grow, which the energy update
+    # takes from the internal energy, until the watchdog stops it on the integration error
     text = error_of(lmp, COLLISION + [
         "timestep 2.4e-7", "fix int all sph/exlo cfl_limit 1.0 warn energy_check 0.01 every 5",
         "run 2000"])
-    assert "fix sph/exlo: the energy balance drifted by" in text and "above energy_check 0.01" in text
+    assert "fix sph/exlo: the integration error of the energy reached" in text
+    assert "above energy_check 0.01" in text
 
 
 def test_default_energy_watchdog_warns_then_stops(tmp_path):
@@ -140,12 +142,14 @@ def test_default_energy_watchdog_warns_then_stops(tmp_path):
     log = tmp_path / "log.lammps"
     lmp = sphexlo.lammps(cmdargs=["-log", str(log), "-screen", "none", "-nocite"])
     try:
-        text = error_of(lmp, COLLISION + ["timestep 2.2e-7", "fix int all sph/exlo cfl_limit 100 warn",
+        # (2.1e-7: the error passes 5 % and 25 % at different checks, steps 60 and 80)
+        text = error_of(lmp, COLLISION + ["timestep 2.1e-7", "fix int all sph/exlo cfl_limit 100 warn",
                                           "run 400"])
     finally:
         lmp.close()
-    assert "the energy balance drifted by +" in text and "above the watchdog's stop bound (0.25" in text
-    assert "kinetic" in text and "internal" in text and "work on the walls" in text
+    assert "the integration error of the energy reached +" in text
+    assert "above the watchdog's stop bound (0.25" in text
+    assert "kinetic" in text and "internal" in text and "integrator staggered" in text
     assert "at step" in text
     assert log.read_text().count("above the watchdog's warning bound (0.05") == 1
 
@@ -154,12 +158,12 @@ def test_default_energy_watchdog_can_warn_only(tmp_path):
     log = log_of(tmp_path, COLLISION + ["timestep 2.2e-7",
                                         "fix int all sph/exlo cfl_limit 100 warn energy_check 0.05 warn",
                                         "run 50"])
-    assert log.count("WARNING: fix sph/exlo: the energy balance drifted by") == 1
+    assert log.count("WARNING: fix sph/exlo: the integration error of the energy reached") == 1
 
 
 def test_default_energy_watchdog_is_quiet_on_a_sound_run(tmp_path):
     log = log_of(tmp_path, COLLISION + ["fix int all sph/exlo cfl 0.3", "run 300"])
-    assert "energy balance drifted" not in log
+    assert "energy balance drifted" not in log and "integration error of the energy" not in log
     assert "energy watchdog: largest drift of the balance" in log
 
 
@@ -175,6 +179,7 @@ def test_energy_check_off(tmp_path):
                                         "fix int all sph/exlo cfl_limit 100 warn energy_check off",
                                         "run 50"])
     assert "energy balance drifted" not in log and "energy watchdog" not in log
+    assert "integration error of the energy" not in log
 
 
 def test_energy_check_passes_a_sound_run(lmp):

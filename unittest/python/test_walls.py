@@ -170,12 +170,13 @@ def test_taylor_early_time_regression(tmp_path):
     assert abs(balance) < 0.005, f"energy balance {balance:+.3%} after 150 steps"
 
 
-# measured with this implementation (contact walls that keep approaching particles), 1 rank
+# measured with this implementation (contact walls that keep approaching particles, the
+# energy of a step from the work of its kicks), 1 rank
 REGRESSION = {
-    "zmin": 0.000339944304,
-    "vz_mean": -179.686327,
-    "rho_max": 7935.5619,
-    "epsp_max": 0.343596518,
+    "zmin": 0.000339949688,
+    "vz_mean": -179.686318,
+    "rho_max": 7935.56364,
+    "epsp_max": 0.343598205,
 }
 
 
