@@ -41,7 +41,7 @@ neighbor 3.0e-4 bin
 neigh_modify every 1 delay 0 check yes
 pair_style sph/exlo 1.2e-3 viscosity {viscosity}
 pair_coeff * * {iron} ArmcoIronElastic
-fix int all sph/exlo cfl {cfl} integrator {integrator} energy_check off
+fix int all sph/exlo {cfl} integrator {integrator} energy_check off
 {timestep}
 variable vx atom 2000.0*(x-0.005)
 variable vy atom -1000.0*(y-0.005)
@@ -77,7 +77,8 @@ def run(integrator, viscosity, steps, cfl=0.0, dt=None, plugin=None):
     integration error relative to the initial energy (None for a build without it);
     an adaptive step at cfl, or the fixed step dt."""
     integration = "$(f_int[7]/v_e0:%.6e)" if plugin is None else "none"
-    text = BLOCK.format(viscosity=VISCOSITIES[viscosity], iron=IRON, cfl=cfl,
+    text = BLOCK.format(viscosity=VISCOSITIES[viscosity], iron=IRON,
+                        cfl=f"cfl {cfl}" if not dt else "",
                         timestep=f"timestep {dt}" if dt else "", integrator=integrator,
                         steps=steps, integration=integration)
     cmd, env = lammps_command(plugin)
@@ -89,7 +90,7 @@ def run(integrator, viscosity, steps, cfl=0.0, dt=None, plugin=None):
                               cwd=tmp, capture_output=True, text=True, env=env)
     found = re.findall(r"^RESULT (\S+) (\S+) (\S+) (\S+)", proc.stdout, re.M)
     if proc.returncode != 0 or not found:
-        raise RuntimeError(f"{integrator} {viscosity} {step}: rc {proc.returncode}\n"
+        raise RuntimeError(f"{integrator} {viscosity} cfl {cfl} dt {dt}: rc {proc.returncode}\n"
                            + proc.stdout[-2000:] + proc.stderr[-2000:])
     kinetic, internal, change, error = found[-1]
     return float(kinetic), float(internal), float(change), (None if error == "none" else float(error))
@@ -99,17 +100,7 @@ def percent(x):
     return "n/a" if x is None else f"{100.0 * x:+.3g} %"
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--baseline", help="another build of the plugin, run beside this one")
-    parser.add_argument("--out", help="write the markdown tables to this file")
-    args = parser.parse_args()
-    lines = []
-
-    def emit(line):
-        lines.append(line)
-        print(line, flush=True)
-
+def issue_runs(args, emit):
     emit("## 1. The issue's runs: adaptive step, 20 000 steps, integrator pc")
     emit("")
     emit("| viscosity | cfl | energy change | integration error |"
@@ -123,6 +114,9 @@ def main():
         emit(row)
 
     emit("")
+
+
+def both_integrators(args, emit):
     emit("## 2. Both integrators, cfl 0.3, 5000 steps")
     emit("")
     emit("| viscosity | integrator | energy change | integration error |"
@@ -138,6 +132,9 @@ def main():
             emit(row)
 
     emit("")
+
+
+def accuracy(args, emit):
     emit("## 3. Accuracy at t = 3.475e-4 s, limited viscosity, fixed steps")
     emit("")
     dt = 6.95e-8    # the adaptive step of cfl 0.3 at the start
@@ -156,6 +153,28 @@ def main():
                 emit(f"| {name} | {integrator} | {dt / divisor:.4g} | "
                      f"{kinetic - reference[0]:+.3e} J | {internal - reference[1]:+.3e} J | "
                      f"{percent(change)} |")
+    emit("")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--baseline", help="another build of the plugin, run beside this one")
+    parser.add_argument("--out", help="write the markdown tables to this file")
+    parser.add_argument("--tables", default="1,2,3", help="which tables (default 1,2,3)")
+    args = parser.parse_args()
+    tables = {int(t) for t in args.tables.split(",")}
+    lines = []
+
+    def emit(line):
+        lines.append(line)
+        print(line, flush=True)
+
+    if 1 in tables:
+        issue_runs(args, emit)
+    if 2 in tables:
+        both_integrators(args, emit)
+    if 3 in tables:
+        accuracy(args, emit)
     if args.out:
         with open(args.out, "w") as f:
             f.write("\n".join(lines) + "\n")

@@ -74,14 +74,24 @@ class RecordArray {
 // what the loop reads of an atom: velocity, density, sound speed, p/rho^2 (or p), mass,
 // bracket, then the velocity gradient (viscosity models that need it) and the artificial
 // stress (if on). The layout is fixed at compile time, so that the vector loop reads a
-// field of several records with constant offsets from their indices.
+// field of several records with constant offsets from their indices. Each field starts
+// where the one before ends, so a field is added or widened in one place; pack_atoms
+// (pair_sph_exlo_loops.cpp) writes and RecordSide (sph_exlo_pair_block.h) reads the
+// fields by these names only.
 template <bool GRADIENT, bool ART> struct PackedRecord {
-  static constexpr int V = 0, D = 3, C = 4, PR = 5, MASS = 6, A = 7;
-  static constexpr int L = 13;                    // with GRADIENT
-  static constexpr int R = GRADIENT ? 22 : 13;    // with ART
+  static constexpr int V = 0;           // 3: velocity
+  static constexpr int D = V + 3;       // density of the mean (rho)
+  static constexpr int C = D + 1;       // sound speed
+  static constexpr int PR = C + 1;      // p/rho^2, or p in the average form
+  static constexpr int MASS = PR + 1;
+  static constexpr int A = MASS + 1;    // 6: bracket, Voigt
+  static constexpr int L = A + 6;       // 9: velocity gradient, with GRADIENT
+  static constexpr int R = L + (GRADIENT ? 9 : 0);    // 6: artificial stress, with ART
   static constexpr int USED = R + (ART ? 6 : 0);
   static constexpr int WIDTH = (USED + 7) & ~7;    // whole cache lines
 };
+static_assert(PackedRecord<true, true>::USED == 28 && PackedRecord<false, false>::WIDTH == 16,
+              "the packed record holds 13 values, 9 more with the gradient, 6 with ART");
 
 // one record array of sums per thread
 class PairAccumulators {

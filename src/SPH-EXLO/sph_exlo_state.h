@@ -21,7 +21,8 @@ namespace State {
     HAS_RATES = 10,     // 1 once the rates below belong to the current state
     ACC = 11,           // acceleration of the last force evaluation: 11..13
     DRHO = 14,          // density rate
-    DENERGY = 15,       // energy rate
+    DENERGY = 15,       // energy rate of the last evaluation at the velocity the next step
+                        // starts from (sph_exlo_compatible_energy.h)
     DS = 16,            // deviatoric stress rate: 16..21
     V_START = 22,       // velocity at the start of the step: 22..24
     RHO_START = 25,
