@@ -526,7 +526,7 @@ void PairSPHExlo::compute(int eflag, int vflag)
   evaluation_sums = sum_layout(false, flags);
   evaluate_pairs(flags);
   if (contact) {
-    contact->compute(list, support_count, state, denergy);
+    atom_loops.note_threads(contact->compute(list, loop_threads(), support_count, state, denergy));
     rates.contact_frequency = contact->frequency();
     rates.contact_energy = contact->energy();
     rates.contact_heat = contact->heat_rate();

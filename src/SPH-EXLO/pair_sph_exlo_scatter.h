@@ -21,6 +21,8 @@
 #include "force.h"
 #include "neigh_list.h"
 
+#include <utility>
+
 #if defined(_OPENMP)
 #include <omp.h>
 #endif
@@ -54,17 +56,20 @@ struct ScatterSums {
   }
 };
 
-// start_atom(i, to_i) before the neighbours of i, then visit(i, j, to_i, to_j, share_j)
-// for each neighbour j of the same body; share_j is false where j takes no share (a ghost
-// with newton off). threaded = false keeps one thread (a loop that tallies per pair).
-template <class Rows, class StartAtom, class Visit>
-void PairSPHExlo::scatter_pairs(const Rows &rows, bool threaded, const StartAtom &start_atom,
-                                const Visit &visit)
+// The pairs of the half list, entries [range(i).first, range(i).second) of every atom i,
+// with start_atom(i, to_i) before the neighbours of i and visit(i, j, to_i, to_j, share_j)
+// for each; share_j is false where j takes no share (a ghost with newton off). On nthreads
+// threads (records: one record array per thread); returns how many ran.
+template <class Rows, class Range, class StartAtom, class Visit>
+int scatter_half_list(const Atom *atom, int newton_pair, NeighList *list, int nthreads,
+                      SPHExlo_NS::PairAccumulators &records, const Rows &rows, const Range &range,
+                      const StartAtom &start_atom, const Visit &visit)
 {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  const int newton_pair = force->newton_pair;
-  const auto [inum, ilist, numneigh, firstneigh] = SPHExlo_NS::neighbour_arrays(list);
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  int **firstneigh = list->firstneigh;
   // the list entries [first, last), the shares of j into share_of(j)
   auto pairs = [&](int first, int last, const auto &share_of) {
     for (int ii = first; ii < last; ii++) {
@@ -72,43 +77,58 @@ void PairSPHExlo::scatter_pairs(const Rows &rows, bool threaded, const StartAtom
       const auto to_i = rows.own(i);
       start_atom(i, to_i);
       const int *jlist = firstneigh[i];
-      const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
-      for (int jj = 0; jj < jnum; jj++) {
+      const auto [jfirst, jend] = range(i);
+      for (int jj = jfirst; jj < jend; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
         visit(i, j, to_i, share_of(j), newton_pair || j < nlocal);
       }
     }
   };
-  const int nthreads = threaded ? loop_threads() : 1;
   if (nthreads == 1) {
     pairs(0, inum, [&](int j) {
       return rows.own(j);
     });
-    atom_loops.note_threads(1);
-    return;
+    return 1;
   }
+  int ran = 1;
 #if defined(_OPENMP)
-  scatter_records.reserve(nthreads, atom->nmax, rows.record_width());
+  records.reserve(nthreads, atom->nmax, rows.record_width());
   auto part = [nthreads](int count, int t) {
     return static_cast<int>(static_cast<long>(count) * t / nthreads);
   };
-  int ran = nthreads;
+  ran = nthreads;
 #pragma omp parallel num_threads(nthreads)
   {
     const int t = omp_get_thread_num();
 #pragma omp single nowait
     ran = omp_get_num_threads();
-    SPHExlo_NS::RecordArray &own = scatter_records.of(t);
+    SPHExlo_NS::RecordArray &own = records.of(t);
     own.zero(nall);
     pairs(part(inum, t), part(inum, t + 1), [&](int j) {
       return rows.in_record(own.row(j));
     });
 #pragma omp barrier
     for (int k = part(nall, t); k < part(nall, t + 1); k++)
-      for (int s = 0; s < nthreads; s++) rows.add_record(k, scatter_records.of(s).row(k));
+      for (int s = 0; s < nthreads; s++) rows.add_record(k, records.of(s).row(k));
   }
-  atom_loops.note_threads(ran);
 #endif
+  return ran;
+}
+
+// the pairs of i with the neighbours of its own body (all of them without contact);
+// threaded = false keeps one thread (a loop that tallies per pair)
+template <class Rows, class StartAtom, class Visit>
+void PairSPHExlo::scatter_pairs(const Rows &rows, bool threaded, const StartAtom &start_atom,
+                                const Visit &visit)
+{
+  const int *numneigh = list->numneigh;
+  const int *own_body = same_body;
+  auto range = [numneigh, own_body](int i) {
+    return std::pair<int, int>(0, own_body ? own_body[i] : numneigh[i]);
+  };
+  const int ran = scatter_half_list(atom, force->newton_pair, list, threaded ? loop_threads() : 1,
+                                    scatter_records, rows, range, start_atom, visit);
+  atom_loops.note_threads(ran);
 }
 
 }    // namespace LAMMPS_NS

@@ -71,6 +71,7 @@
 // molecule IDs, both in restart files) and needs no communication beyond the forces.
 
 #include "sph_exlo_contact.h"
+#include "pair_sph_exlo_scatter.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -87,6 +88,7 @@
 #include "sph_exlo_state.h"
 
 #include <cmath>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace SPHExlo_NS;
@@ -243,89 +245,141 @@ void SPHExloContact::partition_neighbours(NeighList *list)
 }
 
 /* ----------------------------------------------------------------------
-   the contact forces between particles of different bodies
+   what a contact pair adds to one of its atoms: force, the support count, the bound
+   on the contact frequency (a maximum), the friction heat rate, and for atom i of the
+   pair its share of the contact energy and the friction heat (summed over the atoms
+   afterwards). In place, or in a record of a thread (pair_sph_exlo_scatter.h).
 ------------------------------------------------------------------------- */
 
-void SPHExloContact::compute(NeighList *list, double *support_count, double **state,
-                             double *denergy)
+namespace {
+struct ContactShare {
+  double *f, *support, *omega, *denergy, *energy, *heat;
+};
+struct ContactRows {
+  double **f;
+  double *support, *omega, *denergy, *energy, *heat;
+  static constexpr int WIDTH = 8;
+  int record_width() const { return WIDTH; }
+  ContactShare own(int i) const
+  {
+    return {f[i], &support[i], &omega[i], &denergy[i], &energy[i], &heat[i]};
+  }
+  ContactShare in_record(double *row) const
+  {
+    return {row, row + 3, row + 4, row + 5, row + 6, row + 7};
+  }
+  void add_record(int i, const double *row) const
+  {
+    for (int k = 0; k < 3; k++) f[i][k] += row[k];
+    support[i] += row[3];
+    if (row[4] > omega[i]) omega[i] = row[4];
+    denergy[i] += row[5];
+    energy[i] += row[6];
+    heat[i] += row[7];
+  }
+};
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   the contact forces between particles of different bodies, on nthreads threads
+   (one where the pair style tallies per pair); returns how many ran
+------------------------------------------------------------------------- */
+
+int SPHExloContact::compute(NeighList *list, int nthreads, double *support_count, double **state,
+                            double *denergy)
 {
   double **x = atom->x;
-  double **f = atom->f;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
   const int ntp1 = atom->ntypes + 1;
   const bool plane = domain->dimension == 2;
-  double *omega = contact_omega.data();
-  double energy = 0.0;
-
-  const auto [inum, ilist, numneigh, firstneigh] = neighbour_arrays(list);
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int itype = type[i];
+  const bool per_pair = pair->evflag &&
+      (pair->eflag_atom || pair->vflag_atom || (pair->vflag_global && !pair->fdotr_is_set()));
+  // per local and ghost atom; the ghosts' values of omega, energy and heat are not used
+  contact_omega.assign(nall, 0.0);
+  energy_share.assign(nall, 0.0);
+  heat_share.assign(nall, 0.0);
+  const ContactRows rows{atom->f, support_count,       contact_omega.data(),
+                         denergy, energy_share.data(), heat_share.data()};
+  const int *numneigh = list->numneigh;
+  const int *own_body = same_body_count.data();
+  // the neighbours of other bodies follow those of i's own body
+  auto other_bodies = [numneigh, own_body](int i) {
+    return std::pair<int, int>(own_body[i], numneigh[i]);
+  };
+  auto start = [](int, const ContactShare &) {
+  };
+  auto pair_of = [&](int i, int j, const ContactShare &to_i, const ContactShare &to_j,
+                     bool share_j) {
+    const int itype = type[i], jtype = type[j];
     const double ri = contact_radius[itype];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    // the neighbours of other bodies follow those of i's own body
-    for (int jj = same_body_count[i]; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      const double rc = ri + contact_radius[jtype];
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= support_sq) continue;
-      // a particle this close to another body is not isolated: it is in or near contact
-      support_count[i] += 1.0;
-      support_count[j] += 1.0;
-      // near another body: the time step must resolve the stiffest contact it may reach
-      const double w = contact_wmax[itype * ntp1 + jtype];
-      if (w > omega[i]) omega[i] = w;
-      if (j < nlocal && w > omega[j]) omega[j] = w;
-      if (rsq >= rc * rc) continue;
+    const double rc = ri + contact_radius[jtype];
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    if (rsq >= support_sq) return;
+    // a particle this close to another body is not isolated: it is in or near contact
+    *to_i.support += 1.0;
+    *to_j.support += 1.0;
+    // near another body: the time step must resolve the stiffest contact it may reach
+    const double w = contact_wmax[itype * ntp1 + jtype];
+    if (w > *to_i.omega) *to_i.omega = w;
+    if (w > *to_j.omega) *to_j.omega = w;
+    if (rsq >= rc * rc) return;
 
-      const double r = std::sqrt(rsq);
-      const double delta = rc - r;
-      const double rstar = ri * contact_radius[jtype] / rc;
-      double fmag = contact_k[itype * ntp1 + jtype] * std::sqrt(rstar * delta) * delta;
-      if (plane) fmag /= rc;    // per unit thickness: a row of spheres of diameter rc
-      const double u = 0.4 * fmag * delta;
-      // coincident particles have no direction to be pushed apart along
-      const double fpair = r > 0.0 ? fmag / r : 0.0;
+    const double r = std::sqrt(rsq);
+    const double delta = rc - r;
+    const double rstar = ri * contact_radius[jtype] / rc;
+    double fmag = contact_k[itype * ntp1 + jtype] * std::sqrt(rstar * delta) * delta;
+    if (plane) fmag /= rc;    // per unit thickness: a row of spheres of diameter rc
+    const double u = 0.4 * fmag * delta;
+    // coincident particles have no direction to be pushed apart along
+    const double fpair = r > 0.0 ? fmag / r : 0.0;
 
-      f[i][0] += dx * fpair;
-      f[i][1] += dy * fpair;
-      f[i][2] += dz * fpair;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= dx * fpair;
-        f[j][1] -= dy * fpair;
-        f[j][2] -= dz * fpair;
-        energy += u;
-      } else {
-        energy += 0.5 * u;    // the rank that owns j counts the other half
-      }
-      if (pair->evflag) pair->ev_tally(i, j, nlocal, newton_pair, u, 0.0, fpair, dx, dy, dz);
-      if (contact_friction > 0.0 && r > 0.0) {
-        const double del[3] = {dx, dy, dz};
-        add_friction(i, j, del, r, fmag, state, denergy);
-      }
+    to_i.f[0] += dx * fpair;
+    to_i.f[1] += dy * fpair;
+    to_i.f[2] += dz * fpair;
+    if (share_j) {
+      to_j.f[0] -= dx * fpair;
+      to_j.f[1] -= dy * fpair;
+      to_j.f[2] -= dz * fpair;
+      *to_i.energy += u;
+    } else {
+      *to_i.energy += 0.5 * u;    // the rank that owns j counts the other half
     }
+    if (per_pair) pair->ev_tally(i, j, nlocal, newton_pair, u, 0.0, fpair, dx, dy, dz);
+    if (contact_friction > 0.0 && r > 0.0) {
+      const double del[3] = {dx, dy, dz};
+      add_friction(i, j, del, r, fmag, state, to_i, to_j, share_j);
+    }
+  };
+  // a tally pair by pair (per-atom energy or virial, a virial not from f . r: ev_tally)
+  // runs on one thread; the global energy is the sum of the atoms' shares
+  const int ran = scatter_half_list(atom, newton_pair, list, per_pair ? 1 : nthreads, records, rows,
+                                    other_bodies, start, pair_of);
+  contact_energy_local = 0.0;
+  friction_heat_local = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    contact_energy_local += energy_share[i];
+    friction_heat_local += heat_share[i];
   }
-  contact_energy_local = energy;
+  if (pair->eflag_global && !per_pair) pair->eng_vdwl += contact_energy_local;
+  return ran;
 }
 
 /* ----------------------------------------------------------------------
    Coulomb friction of the overlapping pair i, j with the normal force fmag
-   along del = x_i - x_j, |del| = r (see the top of the file)
+   along del = x_i - x_j, |del| = r (see the top of the file), into the shares
+   of i and (share_j) of j
 ------------------------------------------------------------------------- */
 
+template <class Share>
 void SPHExloContact::add_friction(int i, int j, const double *del, double r, double fmag,
-                                  double **state, double *denergy)
+                                  double **state, const Share &to_i, const Share &to_j,
+                                  bool share_j) const
 {
   double **v = atom->v;
-  double **f = atom->f;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
   const double dt = update->dt;
   const double mi = atom->mass[atom->type[i]], mj = atom->mass[atom->type[j]];
   const double *ai = &state[i][State::ACC], *aj = &state[j][State::ACC];
@@ -345,14 +399,14 @@ void SPHExloContact::add_friction(int i, int j, const double *del, double r, dou
   // heat: the work of the pair's friction forces at the predicted velocities,
   // half to each particle
   const double q = -(F[0] * dv[0] + F[1] * dv[1] + F[2] * dv[2]);
-  for (int k = 0; k < 3; k++) f[i][k] += F[k];
-  denergy[i] += 0.5 * q / mi;
-  if (newton_pair || j < nlocal) {
-    for (int k = 0; k < 3; k++) f[j][k] -= F[k];
-    denergy[j] += 0.5 * q / mj;
-    friction_heat_local += q;
+  for (int k = 0; k < 3; k++) to_i.f[k] += F[k];
+  *to_i.denergy += 0.5 * q / mi;
+  if (share_j) {
+    for (int k = 0; k < 3; k++) to_j.f[k] -= F[k];
+    *to_j.denergy += 0.5 * q / mj;
+    *to_i.heat += q;
   } else {
-    friction_heat_local += 0.5 * q;    // the rank that owns j counts the other half
+    *to_i.heat += 0.5 * q;    // the rank that owns j counts the other half
   }
   // (the global virial of the pair style, from f . r, includes these forces; per-atom
   // virials do not)

@@ -8,6 +8,7 @@
 #include "pointers.h"
 
 #include "sph_exlo_interface.h"
+#include "sph_exlo_pair_pack.h"
 
 #include <vector>
 
@@ -31,7 +32,9 @@ class SPHExloContact : protected Pointers {
   // the contact forces; marks atoms near another body as not isolated. With friction,
   // state is the per-atom state (velocity and acceleration of the last step, also of
   // the ghosts) and the friction heat goes into the energy rates denergy
-  void compute(class NeighList *list, double *support_count, double **state, double *denergy);
+  // On nthreads threads; returns how many ran.
+  int compute(class NeighList *list, int nthreads, double *support_count, double **state,
+              double *denergy);
   double energy() const { return contact_energy_local; }
   // this rank's share of the heat rate of the friction in the last evaluation
   double heat_rate() const { return friction_heat_local; }
@@ -52,7 +55,7 @@ class SPHExloContact : protected Pointers {
   std::vector<int> same_body_count;
   bigint partition_build = -1;    // neighbor->ncalls of the reordered list
   class NeighList *partition_list = nullptr;
-  std::vector<double> contact_omega;     // per local atom, for the time step
+  std::vector<double> contact_omega;     // per local (and ghost) atom, for the time step
   std::vector<double> contact_radius;    // per type: half the particle spacing
   std::vector<double> contact_k;         // per type pair: stiffness prefactor, flattened
   std::vector<double> contact_wmax;      // per type pair: contact frequency at full overlap
@@ -60,8 +63,13 @@ class SPHExloContact : protected Pointers {
   double friction_heat_local = 0.0;
 
   void partition_neighbours(class NeighList *list);
+  template <class Share>
   void add_friction(int i, int j, const double *del, double r, double fmag, double **state,
-                    double *denergy);
+                    const Share &to_i, const Share &to_j, bool share_j) const;
+  // per thread: the shares of the neighbours j (pair_sph_exlo_scatter.h)
+  SPHExlo_NS::PairAccumulators records;
+  // per local and ghost atom: its share of the contact energy and of the friction heat
+  std::vector<double> energy_share, heat_share;
 };
 
 }    // namespace LAMMPS_NS

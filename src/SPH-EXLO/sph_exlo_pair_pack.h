@@ -79,13 +79,13 @@ class RecordArray {
 // (pair_sph_exlo_loops.cpp) writes and RecordSide (sph_exlo_pair_block.h) reads the
 // fields by these names only.
 template <bool GRADIENT, bool ART> struct PackedRecord {
-  static constexpr int V = 0;           // 3: velocity
-  static constexpr int D = V + 3;       // density of the mean (rho)
-  static constexpr int C = D + 1;       // sound speed
-  static constexpr int PR = C + 1;      // p/rho^2, or p in the average form
+  static constexpr int V = 0;         // 3: velocity
+  static constexpr int D = V + 3;     // density of the mean (rho)
+  static constexpr int C = D + 1;     // sound speed
+  static constexpr int PR = C + 1;    // p/rho^2, or p in the average form
   static constexpr int MASS = PR + 1;
-  static constexpr int A = MASS + 1;    // 6: bracket, Voigt
-  static constexpr int L = A + 6;       // 9: velocity gradient, with GRADIENT
+  static constexpr int A = MASS + 1;                  // 6: bracket, Voigt
+  static constexpr int L = A + 6;                     // 9: velocity gradient, with GRADIENT
   static constexpr int R = L + (GRADIENT ? 9 : 0);    // 6: artificial stress, with ART
   static constexpr int USED = R + (ART ? 6 : 0);
   static constexpr int WIDTH = (USED + 7) & ~7;    // whole cache lines

@@ -37,11 +37,21 @@ run             0
 WALL = "fix             w all wall/sph/exlo ylo -0.5e-3\n"
 
 
-def scene_text(pair_options, fix_options="", package="", steps=100, wall=True):
+def scene_text(pair_options, fix_options="", package="", steps=100, wall=True, bodies=1):
+    """bodies = 2: the blocks are atom types 1 and 2 of the same material, two bodies for
+    the keyword contact type."""
     run = RUN.replace("run             100", f"run             {steps}")
     if not wall:
         run = run.replace(WALL, "")
-    return package + "\n" + two_blocks(pair_options, fix_options, "-200.0 -20.0 0") + run
+    scene = two_blocks(pair_options, fix_options, "-200.0 -20.0 0")
+    if bodies == 2:
+        for one, other in [("create_box      1 box", "create_box      2 box"),
+                           ("create_atoms    1 region b", "create_atoms    2 region b"),
+                           ("mass            1 ", "mass            * "),
+                           (" ArmcoIron\n", " ArmcoIron ArmcoIron\n")]:
+            assert one in scene, one
+            scene = scene.replace(one, other)
+    return package + "\n" + scene + run
 
 
 COLUMNS = ["x", "y", "z", "vx", "vy", "vz"] + [f"f_int[{k}]" for k in range(1, 10)]
@@ -79,7 +89,8 @@ def max_relative_difference(a, b):
     return worst
 
 
-def run_counted(tmp_path, name, pair_options, fix_options="", package="", steps=100, wall=True):
+def run_counted(tmp_path, name, pair_options, fix_options="", package="", steps=100, wall=True,
+                bodies=1):
     """The scene in a Python child process; returns the snapshot and which loop evaluated
     the real pairs: (vector evaluations, scalar evaluations, threads of the last vector
     one, fewest threads of a per-atom loop of the pair's last evaluation, the same of fix
@@ -87,7 +98,7 @@ def run_counted(tmp_path, name, pair_options, fix_options="", package="", steps=
     started in the test process would initialise MPI there (as a singleton), and the
     mpirun of a later test would inherit that MPI's environment (seen with Open MPI)."""
     script = tmp_path / f"in.{name}"
-    script.write_text(scene_text(pair_options, fix_options, package, steps, wall))
+    script.write_text(scene_text(pair_options, fix_options, package, steps, wall, bodies))
     out = tmp_path / f"{name}.dump"
     code = f"""
 import json
@@ -148,28 +159,32 @@ def test_vector_loop_matches_scalar_reference(tmp_path, label, pair_options, fix
 # whole image layers (1 vs 2 threads: 0.45 relative after one step, as on main before
 # density summation was threaded; without the wall 2e-13 after 100 steps)
 THREADED_OPTIONS = [
-    ("monaghan", "viscosity monaghan", "", True),
-    ("limited", "viscosity limited", "", True),
-    ("density summation", "viscosity limited density summation", "energy_check off", False),
-    ("correction conservative", "viscosity limited correction conservative", "", True),
-    ("correction full", "viscosity limited correction full", "", True),
+    ("monaghan", "viscosity monaghan", "", True, 1),
+    ("limited", "viscosity limited", "", True, 1),
+    ("density summation", "viscosity limited density summation", "energy_check off", False, 1),
+    ("correction conservative", "viscosity limited correction conservative", "", True, 1),
+    ("correction full", "viscosity limited correction full", "", True, 1),
+    # the blocks as two bodies: the collision is the contact of pair sph/exlo, with friction
+    ("contact", "viscosity limited contact type friction 0.3", "", True, 2),
 ]
 
 
-@pytest.mark.parametrize("label,pair_options,fix_options,wall", THREADED_OPTIONS,
+@pytest.mark.parametrize("label,pair_options,fix_options,wall,bodies", THREADED_OPTIONS,
                          ids=[o[0] for o in THREADED_OPTIONS])
-def test_two_threads_match_one(tmp_path, label, pair_options, fix_options, wall):
+def test_two_threads_match_one(tmp_path, label, pair_options, fix_options, wall, bodies):
     """package omp 1 against package omp 2 on one rank. Bound 1e-12 relative. The pair
     style's counters show that the vector loop ran on 1 and on 2 threads, and so did every
     per-atom loop of the step (the pair's: sums, brackets, wall holds, rates, and the
-    pairs of density summation and of the moment matrices; the fix's: predictor,
+    pairs of density summation, of the moment matrices and of contact; the fix's: predictor,
     corrector, signal speeds); a plugin built without OpenMP (SPHEXLO_OPENMP=OFF) runs one
     thread, and the test says so. Density summation and the moment matrices add the
     shares of neighbours per thread, so their sums differ in the last bits."""
     one, (v_one, _s, threads_one, atoms_one, fix_one) = run_counted(
-        tmp_path, "one", pair_options, fix_options, package="package omp 1", wall=wall)
+        tmp_path, "one", pair_options, fix_options, package="package omp 1", wall=wall,
+        bodies=bodies)
     two, (v_two, _s, threads_two, atoms_two, fix_two) = run_counted(
-        tmp_path, "two", pair_options, fix_options, package="package omp 2", wall=wall)
+        tmp_path, "two", pair_options, fix_options, package="package omp 2", wall=wall,
+        bodies=bodies)
     assert atoms_one == 1 and fix_one == 1, (atoms_one, fix_one)
     if "conservative" in label:
         # the corrected kernel gradient runs the scalar loop (one thread) only
