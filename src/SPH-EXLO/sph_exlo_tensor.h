@@ -99,6 +99,14 @@ inline void jaumann_deviator_rate(const double *s, const double L[3][3], double 
   dsdt[YZ] = twoG * d[YZ] + R[1][2];
 }
 
+// the plane rotation of a pair of entries by (c, sn): (u, w) <- (c u - sn w, sn u + c w)
+inline void rotate_pair(double c, double sn, double &u, double &w)
+{
+  const double u0 = u, w0 = w;
+  u = c * u0 - sn * w0;
+  w = sn * u0 + c * w0;
+}
+
 // eigenvalues and orthonormal eigenvectors (columns of evec) of a symmetric tensor
 // by cyclic Jacobi rotations; exact to round-off for the 3x3 case in a few sweeps
 inline void symmetric_eigen(const double *s, double *eval, double evec[3][3])
@@ -119,21 +127,10 @@ inline void symmetric_eigen(const double *s, double *eval, double evec[3][3])
             (theta >= 0.0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
         const double c = 1.0 / std::sqrt(t * t + 1.0);
         const double sn = t * c;
-        for (int k = 0; k < 3; k++) {
-          const double akp = a[k][p], akq = a[k][q];
-          a[k][p] = c * akp - sn * akq;
-          a[k][q] = sn * akp + c * akq;
-        }
-        for (int k = 0; k < 3; k++) {
-          const double apk = a[p][k], aqk = a[q][k];
-          a[p][k] = c * apk - sn * aqk;
-          a[q][k] = sn * apk + c * aqk;
-        }
-        for (int k = 0; k < 3; k++) {
-          const double vkp = evec[k][p], vkq = evec[k][q];
-          evec[k][p] = c * vkp - sn * vkq;
-          evec[k][q] = sn * vkp + c * vkq;
-        }
+        // A <- J^T A J: columns p, q, then rows p, q; the eigenvectors V <- V J
+        for (int k = 0; k < 3; k++) rotate_pair(c, sn, a[k][p], a[k][q]);
+        for (int k = 0; k < 3; k++) rotate_pair(c, sn, a[p][k], a[q][k]);
+        for (int k = 0; k < 3; k++) rotate_pair(c, sn, evec[k][p], evec[k][q]);
       }
   }
   for (int k = 0; k < 3; k++) eval[k] = a[k][k];
