@@ -96,24 +96,28 @@ ParamList::ParamList(std::string owner, const std::vector<std::string> &tokens) 
   used_.assign(values_.size(), false);
 }
 
-double ParamList::require(const std::string &key)
+// the value of key, marked as used; nullptr if the list does not have it
+const double *ParamList::take(const std::string &key)
 {
   for (std::size_t i = 0; i < values_.size(); i++)
     if (values_[i].first == key) {
       used_[i] = true;
-      return values_[i].second;
+      return &values_[i].second;
     }
-  throw MaterialError(owner_ + ": missing required keyword '" + key + "'");
+  return nullptr;
+}
+
+double ParamList::require(const std::string &key)
+{
+  const double *value = take(key);
+  if (!value) throw MaterialError(owner_ + ": missing required keyword '" + key + "'");
+  return *value;
 }
 
 double ParamList::optional(const std::string &key, double fallback)
 {
-  for (std::size_t i = 0; i < values_.size(); i++)
-    if (values_[i].first == key) {
-      used_[i] = true;
-      return values_[i].second;
-    }
-  return fallback;
+  const double *value = take(key);
+  return value ? *value : fallback;
 }
 
 void ParamList::finish() const

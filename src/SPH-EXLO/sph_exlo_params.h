@@ -51,6 +51,7 @@ class ParamList {
   std::string owner_;
   std::vector<std::pair<std::string, double>> values_;
   std::vector<bool> used_;
+  const double *take(const std::string &key);
 };
 
 // checks shared by all models
