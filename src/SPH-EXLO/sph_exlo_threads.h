@@ -43,22 +43,13 @@ class AtomLoops {
   // body(i) for i = 0 .. n-1, each i on one thread
   template <class Body> void for_each(int n, const Body &body)
   {
-#if defined(_OPENMP)
-    if (nthreads > 1) {
-      int ran = 1;
-#pragma omp parallel num_threads(nthreads)
-      {
-#pragma omp single nowait
-        ran = omp_get_num_threads();
+    on_team(
+        n,
+        [&](int, int) {
 #pragma omp for schedule(static)
-        for (int i = 0; i < n; i++) body(i);
-      }
-      record(ran);
-      return;
-    }
-#endif
-    for (int i = 0; i < n; i++) body(i);
-    record(1);
+          for (int i = 0; i < n; i++) body(i);
+        },
+        body);
   }
 
   // body(i) for i = 0 .. n-1, each thread a contiguous range of about the same work, where
@@ -67,29 +58,19 @@ class AtomLoops {
   // the layers next to it), which an even split of the atoms would give to one thread
   template <class Body> void for_each_balanced(int n, const int *work_before, const Body &body)
   {
-#if defined(_OPENMP)
-    if (nthreads > 1) {
-      int ran = 1;
-#pragma omp parallel num_threads(nthreads)
-      {
-        const int t = omp_get_thread_num(), count = omp_get_num_threads();
-#pragma omp single nowait
-        ran = count;
-        const long total = work_before[n];
-        auto start = [&](int part) {
-          const long target = total * part / count;
-          return static_cast<int>(std::lower_bound(work_before, work_before + n, target) -
-                                  work_before);
-        };
-        const int first = t == 0 ? 0 : start(t), last = t == count - 1 ? n : start(t + 1);
-        for (int i = first; i < last; i++) body(i);
-      }
-      record(ran);
-      return;
-    }
-#endif
-    for (int i = 0; i < n; i++) body(i);
-    record(1);
+    on_team(
+        n,
+        [&](int t, int count) {
+          const long total = work_before[n];
+          auto start = [&](int part) {
+            const long target = total * part / count;
+            return static_cast<int>(std::lower_bound(work_before, work_before + n, target) -
+                                    work_before);
+          };
+          const int first = t == 0 ? 0 : start(t), last = t == count - 1 ? n : start(t + 1);
+          for (int i = first; i < last; i++) body(i);
+        },
+        body);
   }
 
   // a loop of the caller's own ran on this many threads
@@ -111,6 +92,30 @@ class AtomLoops {
  private:
   int nthreads = 1;
   double fewest = 0.0;
+
+  // what both loops share: with threads, share(t, count) on each thread t of a team of
+  // count, which gives each its atoms; else body(i) for every i here. Records the threads.
+  template <class Share, class Body> void on_team(int n, const Share &share, const Body &body)
+  {
+#if defined(_OPENMP)
+    if (nthreads > 1) {
+      int ran = 1;
+#pragma omp parallel num_threads(nthreads)
+      {
+        const int t = omp_get_thread_num(), count = omp_get_num_threads();
+#pragma omp single nowait
+        ran = count;
+        share(t, count);
+      }
+      record(ran);
+      return;
+    }
+#else
+    (void) share;
+#endif
+    for (int i = 0; i < n; i++) body(i);
+    record(1);
+  }
   void record(int ran)
   {
     fewest = fewest == 0.0 ? ran : std::min(fewest, static_cast<double>(ran));
