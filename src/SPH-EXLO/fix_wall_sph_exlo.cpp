@@ -103,7 +103,7 @@ FixWallSPHExlo::FixWallSPHExlo(LAMMPS *lmp, int narg, char **arg) :
   comm_reverse = friction > 0.0 ? walls.size() : 0;    // the normal forces on ghost atoms
   global_freq = 1;
   extvector = 1;
-  start_time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  start_time = current_time();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -127,7 +127,7 @@ void FixWallSPHExlo::init()
       error->all(FLERR,
                  "fix wall/sph/exlo: wall {} is normal to the periodic dimension {} (after "
                  "change_box?): a wall needs a non-periodic boundary",
-                 FACES[2 * w.axis + (w.side > 0 ? 0 : 1)], "xyz"[w.axis]);
+                 face_name(w), "xyz"[w.axis]);
   if (friction > 0.0) {
     const auto owners = modify->get_fix_by_style("^sph/exlo$");
     fix_state = owners.empty() ? nullptr : owners.front();
@@ -187,14 +187,13 @@ void FixWallSPHExlo::check_placement()
 {
   double **x = atom->x;
   const int *mask = atom->mask;
-  const double shift = velocity * (current_time() - start_time);
   int dim = 0;
   const auto *materials =
       static_cast<const MaterialTable *>(force->pair->extract("sph/exlo:materials", dim));
   const auto owners = modify->get_fix_by_style("^sph/exlo$");
   double **state = owners.empty() ? nullptr : owners.front()->array_atom;
   for (const auto &w : walls) {
-    const double plane = w.origin + shift;
+    const double plane = plane_position(w);
     for (int i = 0; i < atom->nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
       if (state && State::deformed(state[i], materials->of_type(atom->type[i]).rho0)) continue;
@@ -207,9 +206,8 @@ void FixWallSPHExlo::check_placement()
                    "layer; place it half a spacing outside the outer layer (the spacing is "
                    "(m / rho0)^(1/d) of the mass {:.6g} of atom type {}: if the mass is not rho0 "
                    "times the volume per particle, the mass is the error)",
-                   atom->tag[i], d, FACES[2 * w.axis + (w.side > 0 ? 0 : 1)], "xyz"[w.axis], plane,
-                   dp, atom -> rmass ? atom -> rmass[i] : atom -> mass[atom->type[i]],
-                   atom -> type[i]);
+                   atom->tag[i], d, face_name(w), "xyz"[w.axis], plane, dp,
+                   atom -> rmass ? atom -> rmass[i] : atom -> mass[atom->type[i]], atom -> type[i]);
     }
   }
 }
@@ -230,15 +228,26 @@ double FixWallSPHExlo::current_time() const
   return update->atime + (update->ntimestep - update->atimestep) * update->dt;
 }
 
+// where the plane of wall w is now: all walls of the fix move at the same velocity
+double FixWallSPHExlo::plane_position(const Wall &w) const
+{
+  return w.origin + velocity * (current_time() - start_time);
+}
+
+// the face keyword of wall w (xlo ... zhi)
+const char *FixWallSPHExlo::face_name(const Wall &w)
+{
+  return FACES[2 * w.axis + (w.side > 0 ? 0 : 1)];
+}
+
 void FixWallSPHExlo::append_planes(std::vector<MirrorPlane> &planes)
 {
-  const double shift = velocity * (current_time() - start_time);
   for (auto &w : walls) {
     for (double &c : w.force) c = 0.0;
     MirrorPlane p;
     p.axis = w.axis;
     p.side = w.side;
-    p.position = w.origin + shift;
+    p.position = plane_position(w);
     p.velocity = velocity;
     p.noslip = noslip != 0;
     p.bonded = bonded != 0;
@@ -359,20 +368,19 @@ int FixWallSPHExlo::check_crossing(bool reflect)
   double **x = atom->x;
   double **v = atom->v;
   const int *mask = atom->mask;
-  const double shift = velocity * (current_time() - start_time);
   int local = 0;
   reflected_first = 0;    // (the warning names one of this step's, or none)
   for (std::size_t n = 0; n < walls.size(); n++) {
     const Wall &w = walls[n];
-    const double plane = w.origin + shift;
+    const double plane = plane_position(w);
     for (int i = 0; i < atom->nlocal; i++) {
       if (!(mask[i] & groupbit) || w.side * (x[i][w.axis] - plane) >= 0.0) continue;
       if (!reflect)
         error->one(FLERR,
                    "fix wall/sph/exlo: atom {} is behind wall {} ({} = {:.6g}, plane at {:.6g}) at "
                    "step {}",
-                   atom->tag[i], FACES[2 * w.axis + (w.side > 0 ? 0 : 1)], "xyz"[w.axis],
-                   x[i][w.axis], plane, update -> ntimestep);
+                   atom->tag[i], face_name(w), "xyz"[w.axis], x[i][w.axis], plane,
+                   update -> ntimestep);
       // a contact wall is impenetrable: a particle that slipped through within one
       // step (its mirror was dropped while it was in tension and moving away) is put
       // back as by a hard reflection, and counted

@@ -76,6 +76,8 @@ class FixWallSPHExlo : public Fix, public SPHExlo_NS::MirrorSource, public SPHEx
   bool order_warned = false;
 
   double current_time() const;
+  double plane_position(const Wall &w) const;
+  static const char *face_name(const Wall &w);
   void check_force_order();
   int check_crossing(bool reflect);
   void check_placement();
