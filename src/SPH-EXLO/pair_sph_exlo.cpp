@@ -554,7 +554,7 @@ TermOptions PairSPHExlo::term_options() const
   const int corrected = sums_moment()
       ? TERMS_MOMENT
       : (correction == CORRECT_CONSERVATIVE ? TERMS_CONSERVATIVE : TERMS_UNCORRECTED);
-  return {art_epsilon > 0.0, any_strength || needs_gradient(viscosity), xsph_on,
+  return {art_epsilon > 0.0, any_strength || viscosity_traits(viscosity).needs_gradient, xsph_on,
           momentum_form == AVERAGE, corrected};
 }
 
@@ -710,15 +710,12 @@ void PairSPHExlo::image_pairs_in_order(const MirrorPlane &wall, const std::vecto
     const int i = ilist[ii];
     if (wall.distance(x[i]) >= support) continue;
     record(i, i);
-    const int *jlist = firstneigh[i];
     // the mirror of j belongs to j's body: the same-body rule applies to it
-    const int jnum = same_body ? same_body[i] : numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (wall.distance(x[j]) >= support) continue;
+    for_body_neighbours(i, firstneigh, numneigh, [&](int j) {
+      if (wall.distance(x[j]) >= support) return;
       record(i, j);
       if (newton_pair || j < nlocal) record(j, i);
-    }
+    });
   }
 }
 
@@ -1121,9 +1118,13 @@ void *PairSPHExlo::extract(const char *name, int &dim)
   // whether a particle is a ring (x = r) whose volume is 2 pi r dx^2 (particle_volume)
   if (strcmp(name, "sph/exlo:axisymmetric") == 0) return (void *) &axisymmetric;
   if (strcmp(name, "sph/exlo:rates") == 0) return (void *) &rates;
+  // the constants of the viscosity of the settings (the model itself is made at init)
+  auto traits = [&]() {
+    return viscosity_traits(
+        make_viscosity(viscosity_type, alpha, beta, eta2, h_input, viscous_tension));
+  };
   if (strcmp(name, "sph/exlo:stable_cfl") == 0) {
-    stable_courant =
-        stable_cfl(make_viscosity(viscosity_type, alpha, beta, eta2, h_input, viscous_tension));
+    stable_courant = traits().stable_cfl;
     return (void *) &stable_courant;
   }
   // the keyword of the viscosity model, for messages about its stable step
@@ -1133,8 +1134,7 @@ void *PairSPHExlo::extract(const char *name, int &dim)
     return nullptr;
   }
   if (strcmp(name, "sph/exlo:ghost_gradient") == 0) {
-    ghost_gradient =
-        needs_gradient(make_viscosity(viscosity_type, alpha, beta, eta2, h_input, viscous_tension));
+    ghost_gradient = traits().needs_gradient;
     return (void *) &ghost_gradient;
   }
   // which loop evaluated the real pairs (counts since the pair style was defined) and

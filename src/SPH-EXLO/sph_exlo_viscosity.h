@@ -237,22 +237,18 @@ inline ViscosityModel make_viscosity(ViscosityType type, double alpha, double be
   return MonaghanViscosity(alpha, beta, eta2, h);
 }
 
-// whether a model reads the velocity gradient of the last step (of ghost atoms too)
-inline bool needs_gradient(const ViscosityModel &model)
-{
-  return std::visit(
-      [](const auto &m) {
-        return std::decay_t<decltype(m)>::NEEDS_GRADIENT;
-      },
-      model);
-}
+// the constants of a model, from its type
+struct ViscosityTraits {
+  bool needs_gradient;    // reads the velocity gradient of the last step (of ghost atoms too)
+  double stable_cfl;      // the largest stable Courant factor
+};
 
-// the largest stable Courant factor of a model
-inline double stable_cfl(const ViscosityModel &model)
+inline ViscosityTraits viscosity_traits(const ViscosityModel &model)
 {
   return std::visit(
       [](const auto &m) {
-        return std::decay_t<decltype(m)>::STABLE_CFL;
+        using M = std::decay_t<decltype(m)>;
+        return ViscosityTraits{M::NEEDS_GRADIENT, M::STABLE_CFL};
       },
       model);
 }

@@ -266,8 +266,9 @@ TEST(LimitedViscosity, SignalSpeed)
   const LimitedViscosity visc(1.0, 2.0, 0.01, H);
   EXPECT_DOUBLE_EQ(visc.signal(C, 50.0), 1.2 * 2.0 * 50.0);
   EXPECT_EQ(visc.signal(C, 0.0), 0.0);
-  EXPECT_TRUE(needs_gradient(ViscosityModel(visc)));
-  EXPECT_FALSE(needs_gradient(ViscosityModel(MonaghanViscosity(1.0, 1.0, 0.01, H))));
+  EXPECT_TRUE(viscosity_traits(ViscosityModel(visc)).needs_gradient);
+  EXPECT_FALSE(
+      viscosity_traits(ViscosityModel(MonaghanViscosity(1.0, 1.0, 0.01, H))).needs_gradient);
 }
 
 // the keyword table knows both models
