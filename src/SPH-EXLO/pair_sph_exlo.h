@@ -132,6 +132,16 @@ class PairSPHExlo : public Pair {
 
   std::unique_ptr<SPHExloContact> contact;    // nullptr without the contact keyword
   const int *same_body;    // with contact: per local atom, neighbours of its own body
+  // visit(j) for each neighbour j of i in the pair equations, in the order of the list:
+  // with contact those of its own body, which come first (other bodies: contact only)
+  template <class Visit>
+  SPH_EXLO_PAIR_INLINE void for_body_neighbours(int i, int *const *firstneigh, const int *numneigh,
+                                                const Visit &visit) const
+  {
+    const int *jlist = firstneigh[i];
+    const int jnum = same_body ? same_body[i] : numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) visit(jlist[jj] & NEIGHMASK);
+  }
 
   std::vector<SPHExlo_NS::MirrorSource *> mirror_sources;
   std::vector<SPHExlo_NS::MirrorPlane> walls;    // refreshed before every evaluation

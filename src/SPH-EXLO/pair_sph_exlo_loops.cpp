@@ -135,11 +135,9 @@ void PairSPHExlo::real_pairs(const Viscosity &visc)
   using T = TermSet<TERMS>;
   // the corrected kernel gradient has no vector loop (yet): its records would need K
   if constexpr (T::KGRAD) {
-    loops_run[0] += 1.0;
     scalar_pairs<K, TERMS>(visc);
   } else {
     if (!vector_loop || per_pair_tally()) {
-      loops_run[0] += 1.0;
       scalar_pairs<K, TERMS>(visc);
       return;
     }
@@ -370,6 +368,7 @@ template <KernelType K, int TERMS, class Viscosity>
 void PairSPHExlo::scalar_pairs(const Viscosity &visc)
 {
   using T = TermSet<TERMS>;
+  loops_run[0] += 1.0;    // the evaluations of this loop, for the tests of the loops
   double **x = atom->x;
   const int *type = atom->type;
   const double *mass = atom->mass;
@@ -387,13 +386,10 @@ void PairSPHExlo::scalar_pairs(const Viscosity &visc)
     const double mi = rmass ? rmass[i] : mass[type[i]];
     PairAccumulator<Cartesian, TERMS> acc(mi, T::AVERAGE ? mi / density[i] : mi, mu_max[i]);
 
-    const int *jlist = firstneigh[i];
-    const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+    for_body_neighbours(i, firstneigh, numneigh, [&](int j) SPH_EXLO_LAMBDA_INLINE {
       const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-      if (rsq >= cutoff_sq) continue;
+      if (rsq >= cutoff_sq) return;
 
       PairRates r;
       const double art = T::ART ? inv_w_spacing[type[i] * ntp1 + type[j]] : 0.0;
@@ -406,7 +402,7 @@ void PairSPHExlo::scalar_pairs(const Viscosity &visc)
       if (evflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fi[0], fi[1], fi[2], del[0], del[1],
                      del[2]);
-    }
+    });
     acc.finish(own_sums(i));
   }
 }

@@ -71,12 +71,9 @@ void PairSPHExlo::scatter_pairs(const Rows &rows, bool threaded, const StartAtom
       const int i = ilist[ii];
       const auto to_i = rows.own(i);
       start_atom(i, to_i);
-      const int *jlist = firstneigh[i];
-      const int jnum = same_body ? same_body[i] : numneigh[i];    // other bodies: contact only
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
+      for_body_neighbours(i, firstneigh, numneigh, [&](int j) {
         visit(i, j, to_i, share_of(j), newton_pair || j < nlocal);
-      }
+      });
     }
   };
   const int nthreads = threaded ? loop_threads() : 1;
