@@ -100,6 +100,21 @@ FixSPHExlo::FixSPHExlo(LAMMPS *lmp, int narg, char **arg) :
   wd_header = 1;    // only to warn when write_data cannot hold the state
   for (int &index : property_index) index = -1;
 
+  // the real-valued keywords: the member each sets and the interval of its admissible
+  // values (the lower bound included or not, the upper bound included)
+  struct RealKeyword {
+    const char *name;
+    double *value;
+    double lower;
+    bool lower_inclusive;
+    double upper;
+    const char *interval;
+  };
+  const RealKeyword real_keywords[] = {{"cfl", &cfl, 0.0, false, 1.0, "in (0,1]"},
+                                       {"dtmin", &dtmin, 0.0, false, HUGE_VAL, "> 0"},
+                                       {"dtmax", &dtmax, 0.0, false, HUGE_VAL, "> 0"},
+                                       {"xsph", &xsph_eps, 0.0, true, 1.0, "in [0,1]"}};
+
   guards = std::make_unique<SPHExloGuards>(lmp, "fix sph/exlo");
   int iarg = 3;
   while (iarg < narg) {
@@ -110,22 +125,16 @@ FixSPHExlo::FixSPHExlo(LAMMPS *lmp, int narg, char **arg) :
       continue;
     }
     if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix sph/exlo " + key, error);
-    if (key == "cfl") {
-      cfl = numeric_arg(error, "fix sph/exlo", key, arg[iarg + 1]);
-      if (!(cfl > 0.0 && cfl <= 1.0))
-        error->all(FLERR, "fix sph/exlo: cfl must be in (0,1], got {}", arg[iarg + 1]);
-    } else if (key == "dtmin") {
-      dtmin = numeric_arg(error, "fix sph/exlo", key, arg[iarg + 1]);
-      if (!(dtmin > 0.0))
-        error->all(FLERR, "fix sph/exlo: dtmin must be > 0, got {}", arg[iarg + 1]);
-    } else if (key == "dtmax") {
-      dtmax = numeric_arg(error, "fix sph/exlo", key, arg[iarg + 1]);
-      if (!(dtmax > 0.0))
-        error->all(FLERR, "fix sph/exlo: dtmax must be > 0, got {}", arg[iarg + 1]);
-    } else if (key == "xsph") {
-      xsph_eps = numeric_arg(error, "fix sph/exlo", key, arg[iarg + 1]);
-      if (!(xsph_eps >= 0.0 && xsph_eps <= 1.0))
-        error->all(FLERR, "fix sph/exlo: xsph must be in [0,1], got {}", arg[iarg + 1]);
+    const RealKeyword *real = nullptr;
+    for (const auto &keyword : real_keywords)
+      if (key == keyword.name) real = &keyword;
+    if (real) {
+      const double value = numeric_arg(error, "fix sph/exlo", key, arg[iarg + 1]);
+      const bool above = real->lower_inclusive ? value >= real->lower : value > real->lower;
+      if (!(above && value <= real->upper))
+        error->all(FLERR, "fix sph/exlo: {} must be {}, got {}", key, real->interval,
+                   arg[iarg + 1]);
+      *real->value = value;
     } else if (key == "energy") {
       energy_on = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (key == "integrator") {
