@@ -17,34 +17,31 @@ NoFailure::NoFailure(ParamList &params)
   params.finish();
 }
 
+void StressCriterion::finish_with_strain_limit(ParamList &params)
+{
+  epsp_max_ = params.optional("epsp_max", HUGE_VAL);
+  params.finish();
+  require_positive(epsp_max_, params.owner() + " epsp_max");
+}
+
 PressureCutoff::PressureCutoff(ParamList &params)
 {
   pmin_ = params.require("pmin");
-  epsp_max_ = params.optional("epsp_max", HUGE_VAL);
-  params.finish();
+  finish_with_strain_limit(params);
   if (!(pmin_ < 0.0))
     throw MaterialError("failure pmin: pmin must be negative (a tension), got " +
                         format_number(pmin_));
-  require_positive(epsp_max_, "failure pmin epsp_max");
-}
-
-bool PressureCutoff::fails(double p, const double *, double epsp) const
-{
-  return p < pmin_ || epsp > epsp_max_;
 }
 
 PrincipalStress::PrincipalStress(ParamList &params)
 {
   smax_ = params.require("smax");
-  epsp_max_ = params.optional("epsp_max", HUGE_VAL);
-  params.finish();
+  finish_with_strain_limit(params);
   require_positive(smax_, "failure principal-stress smax");
-  require_positive(epsp_max_, "failure principal-stress epsp_max");
 }
 
-bool PrincipalStress::fails(double p, const double *S, double epsp) const
+bool PrincipalStress::stress_fails(double p, const double *S) const
 {
-  if (epsp > epsp_max_) return true;
   double sigma[6];
   for (int k = 0; k < 6; k++) sigma[k] = S[k];
   for (int k = 0; k < 3; k++) sigma[k] -= p;

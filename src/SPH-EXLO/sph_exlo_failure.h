@@ -35,29 +35,46 @@ class NoFailure : public FailureModel {
   bool fails(double, const double *, double) const override { return false; }
 };
 
+// a criterion on the stress; each also fails a particle whose equivalent plastic strain
+// exceeds epsp_max (keyword epsp_max, optional: no limit)
+class StressCriterion : public FailureModel {
+ public:
+  bool fails(double p, const double *S, double epsp) const override
+  {
+    return epsp > epsp_max_ || stress_fails(p, S);
+  }
+
+ protected:
+  // after the criterion's own keywords: epsp_max, then no keyword may be left
+  void finish_with_strain_limit(ParamList &params);
+
+ private:
+  double epsp_max_;
+  virtual bool stress_fails(double p, const double *S) const = 0;
+};
+
 // minimum-pressure spall criterion (e.g. Wilkins 1964; the spall strength of the
-// Hugoniot literature): the particle fails when p < pmin (pmin < 0, a tension);
-// optional failure at an equivalent plastic strain epsp_max
-class PressureCutoff : public FailureModel {
+// Hugoniot literature): the particle fails when p < pmin (pmin < 0, a tension)
+class PressureCutoff : public StressCriterion {
  public:
   explicit PressureCutoff(ParamList &params);
   const char *style() const override { return "pmin"; }
-  bool fails(double p, const double *S, double epsp) const override;
 
  private:
-  double pmin_, epsp_max_;
+  double pmin_;
+  bool stress_fails(double p, const double *) const override { return p < pmin_; }
 };
 
 // maximum principal stress criterion: the particle fails when the largest principal
-// value of sigma = -p I + S exceeds smax (> 0); optional epsp_max as above
-class PrincipalStress : public FailureModel {
+// value of sigma = -p I + S exceeds smax (> 0)
+class PrincipalStress : public StressCriterion {
  public:
   explicit PrincipalStress(ParamList &params);
   const char *style() const override { return "principal-stress"; }
-  bool fails(double p, const double *S, double epsp) const override;
 
  private:
-  double smax_, epsp_max_;
+  double smax_;
+  bool stress_fails(double p, const double *S) const override;
 };
 
 std::unique_ptr<FailureModel> make_failure(const std::string &style, ParamList &params);
