@@ -7,16 +7,9 @@
 #include "sph_exlo_params.h"
 #include "sph_exlo_registry.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace SPHExlo_NS {
-
-// a sound speed is never allowed to vanish: in deep tension (dp/drho)_s of a
-// Mie-Grueneisen solid or of Tait water drops towards zero, a cold or expanded ideal gas
-// has c -> 0, and the time step and viscosity need c > 0. Every EOS bounds c^2 from
-// below by this fraction of the square of its reference sound speed (c >= 0.01 c0).
-static constexpr double MIN_SOUND_SPEED_FRACTION_SQ = 1.0e-4;
 
 /* ---------------------------------------------------------------------- */
 
@@ -32,7 +25,7 @@ double LinearEOS::pressure(double rho, double /*e*/) const
   return rho0_ * c0_ * c0_ * (rho / rho0_ - 1.0);
 }
 
-double LinearEOS::sound_speed_sq(double /*rho*/, double /*e*/) const
+double LinearEOS::bulk_sound_speed_sq(double /*rho*/, double /*e*/) const
 {
   return c0_ * c0_;
 }
@@ -90,14 +83,13 @@ double MieGruneisenEOS::pressure(double rho, double e) const
   return pc + gamma0_ * rho0_ * e;
 }
 
-double MieGruneisenEOS::sound_speed_sq(double rho, double e) const
+double MieGruneisenEOS::bulk_sound_speed_sq(double rho, double e) const
 {
   double pc, dpdmu;
   cold(rho / rho0_ - 1.0, pc, dpdmu);
   const double p = pc + gamma0_ * rho0_ * e;
   // (dp/drho)_e = (1/rho0) dp_c/dmu and (dp/de)_rho = Gamma0 rho0
-  const double c2 = dpdmu / rho0_ + p * gamma0_ * rho0_ / (rho * rho);
-  return std::max(c2, MIN_SOUND_SPEED_FRACTION_SQ * c0_ * c0_);
+  return dpdmu / rho0_ + p * gamma0_ * rho0_ / (rho * rho);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -118,11 +110,10 @@ double TaitEOS::pressure(double rho, double /*e*/) const
   return B_ * (std::pow(rho / rho0_, gamma_) - 1.0);
 }
 
-double TaitEOS::sound_speed_sq(double rho, double /*e*/) const
+double TaitEOS::bulk_sound_speed_sq(double rho, double /*e*/) const
 {
   // dp/drho = gamma B / rho0 (rho/rho0)^(gamma-1) = c0^2 (rho/rho0)^(gamma-1)
-  const double c2 = c0_ * c0_ * std::pow(rho / rho0_, gamma_ - 1.0);
-  return std::max(c2, MIN_SOUND_SPEED_FRACTION_SQ * c0_ * c0_);
+  return c0_ * c0_ * std::pow(rho / rho0_, gamma_ - 1.0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -142,11 +133,10 @@ double IdealGasEOS::pressure(double rho, double e) const
   return (gamma_ - 1.0) * rho * e;
 }
 
-double IdealGasEOS::sound_speed_sq(double /*rho*/, double e) const
+double IdealGasEOS::bulk_sound_speed_sq(double /*rho*/, double e) const
 {
   // (dp/drho)_e + p/rho^2 (dp/de)_rho = (gamma-1) e + (gamma-1)^2 e = gamma p / rho
-  const double c2 = gamma_ * (gamma_ - 1.0) * e;
-  return std::max(c2, MIN_SOUND_SPEED_FRACTION_SQ * c0_ * c0_);
+  return gamma_ * (gamma_ - 1.0) * e;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -272,19 +262,16 @@ double TillotsonEOS::pressure(double rho, double e) const
   }
 }
 
-double TillotsonEOS::sound_speed_sq(double rho, double e) const
+double TillotsonEOS::bulk_sound_speed_sq(double rho, double e) const
 {
-  const double floor = MIN_SOUND_SPEED_FRACTION_SQ * c0_ * c0_;
   if (!(rho > 0.0)) {
     // rho <= 0: the hot branch tends to the ideal gas, c^2 -> a (1 + a) e; in the other
-    // regions the limit is unbounded (p/rho^2 (dp/de) with p -> B - A), so the floor
-    if (region(rho, e) == Region::HOT_EXPANDED) return std::max(a_ * (1.0 + a_) * e, floor);
-    return floor;
+    // regions the limit is unbounded (p/rho^2 (dp/de) with p -> B - A): 0 gives the floor
+    return region(rho, e) == Region::HOT_EXPANDED ? a_ * (1.0 + a_) * e : 0.0;
   }
   const Branch br = evaluate(rho, e);
   // (dp/drho)_e + p/rho^2 (dp/de)_rho, as (p/rho)((dp/de)/rho) so that rho^2 cannot underflow
-  const double c2 = br.dpdrho + (br.p / rho) * (br.dpde / rho);
-  return std::max(c2, floor);
+  return br.dpdrho + (br.p / rho) * (br.dpde / rho);
 }
 
 /* ---------------------------------------------------------------------- */

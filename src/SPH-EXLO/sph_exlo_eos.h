@@ -9,6 +9,7 @@
 #ifndef SPH_EXLO_EOS_H
 #define SPH_EXLO_EOS_H
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,17 +27,30 @@ class EquationOfState {
   virtual double pressure(double rho, double e) const = 0;
   // squared adiabatic bulk sound speed (dp/drho)_s = (dp/drho)_e + p/rho^2 (dp/de)_rho,
   // floored at a small positive value so that a sound speed always exists
-  virtual double sound_speed_sq(double rho, double e) const = 0;
+  double sound_speed_sq(double rho, double e) const
+  {
+    return std::max(bulk_sound_speed_sq(rho, e), MIN_SOUND_SPEED_FRACTION_SQ * c0_ * c0_);
+  }
   // whether p depends on e (an energy equation is then required)
   virtual bool uses_energy() const = 0;
   // bulk sound speed at the reference state, used for time-step estimates and
   // artificial viscosity before the first force evaluation
-  virtual double reference_sound_speed() const = 0;
+  double reference_sound_speed() const { return c0_; }
 
   double reference_density() const { return rho0_; }
 
  protected:
   double rho0_;
+  double c0_ = 0.0;    // the reference sound speed, set by the constructor of each model
+
+ private:
+  // a sound speed is never allowed to vanish: in deep tension (dp/drho)_s of a
+  // Mie-Grueneisen solid or of Tait water drops towards zero, a cold or expanded ideal
+  // gas has c -> 0, and the time step and viscosity need c > 0. c^2 is bounded from
+  // below by this fraction of the square of the reference sound speed (c >= 0.01 c0).
+  static constexpr double MIN_SOUND_SPEED_FRACTION_SQ = 1.0e-4;
+  // (dp/drho)_s of the model, before the floor
+  virtual double bulk_sound_speed_sq(double rho, double e) const = 0;
 };
 
 // Linear (stiff) EOS p = rho0 c0^2 (rho/rho0 - 1); no energy dependence.
@@ -45,12 +59,10 @@ class LinearEOS : public EquationOfState {
   LinearEOS(double rho0, ParamList &params);
   const char *style() const override { return "linear"; }
   double pressure(double rho, double e) const override;
-  double sound_speed_sq(double rho, double e) const override;
   bool uses_energy() const override { return false; }
-  double reference_sound_speed() const override { return c0_; }
 
  private:
-  double c0_;
+  double bulk_sound_speed_sq(double rho, double e) const override;
 };
 
 // Mie-Grueneisen EOS with the linear Us = c0 + s up shock Hugoniot as reference curve and
@@ -68,16 +80,15 @@ class MieGruneisenEOS : public EquationOfState {
   MieGruneisenEOS(double rho0, ParamList &params);
   const char *style() const override { return "mie-gruneisen"; }
   double pressure(double rho, double e) const override;
-  double sound_speed_sq(double rho, double e) const override;
   bool uses_energy() const override { return gamma0_ != 0.0; }
-  double reference_sound_speed() const override { return c0_; }
 
   // compression mu = rho/rho0 - 1 above which the cold curve is continued linearly
   double mu_max() const { return mu_max_; }
 
  private:
-  double c0_, s_, gamma0_;
+  double s_, gamma0_;
   double mu_max_;
+  double bulk_sound_speed_sq(double rho, double e) const override;
   // cold (e = 0) part of p and its derivative with respect to mu
   void cold(double mu, double &p, double &dpdmu) const;
   void cold_compression(double mu, double &p, double &dpdmu) const;
@@ -94,15 +105,14 @@ class TaitEOS : public EquationOfState {
   TaitEOS(double rho0, ParamList &params);
   const char *style() const override { return "tait"; }
   double pressure(double rho, double e) const override;
-  double sound_speed_sq(double rho, double e) const override;
   bool uses_energy() const override { return false; }
-  double reference_sound_speed() const override { return c0_; }
 
   double exponent() const { return gamma_; }
   double bulk_constant() const { return B_; }
 
  private:
-  double c0_, gamma_, B_;
+  double gamma_, B_;
+  double bulk_sound_speed_sq(double rho, double e) const override;
 };
 
 // Ideal (calorically perfect) gas p = (gamma - 1) rho e (e.g. Toro, Riemann Solvers and
@@ -117,16 +127,15 @@ class IdealGasEOS : public EquationOfState {
   IdealGasEOS(double rho0, ParamList &params);
   const char *style() const override { return "ideal-gas"; }
   double pressure(double rho, double e) const override;
-  double sound_speed_sq(double rho, double e) const override;
   bool uses_energy() const override { return true; }
-  double reference_sound_speed() const override { return c0_; }
 
   double exponent() const { return gamma_; }
   // specific internal energy of the reference state, c0^2 / (gamma (gamma - 1))
   double reference_energy() const { return c0_ * c0_ / (gamma_ * (gamma_ - 1.0)); }
 
  private:
-  double gamma_, c0_;
+  double gamma_;
+  double bulk_sound_speed_sq(double rho, double e) const override;
 };
 
 // Tillotson EOS (Tillotson, General Atomic report GA-3216, 1962) in the form of Melosh
@@ -149,17 +158,15 @@ class TillotsonEOS : public EquationOfState {
   TillotsonEOS(double rho0, ParamList &params);
   const char *style() const override { return "tillotson"; }
   double pressure(double rho, double e) const override;
-  double sound_speed_sq(double rho, double e) const override;
   bool uses_energy() const override { return true; }
-  // sqrt(A / rho0), the bulk sound speed at (rho0, e = 0)
-  double reference_sound_speed() const override { return c0_; }
 
   enum class Region { COMPRESSED, COLD_EXPANDED, HYBRID, HOT_EXPANDED };
   Region region(double rho, double e) const;
 
  private:
   double A_, B_, a_, b_, alpha_, beta_, E0_, Eiv_, Ecv_;
-  double c0_;
+  // c0 = sqrt(A / rho0), the bulk sound speed at (rho0, e = 0)
+  double bulk_sound_speed_sq(double rho, double e) const override;
   // value and partial derivatives of one branch at (rho, e), rho > 0
   struct Branch {
     double p, dpdrho, dpde;
