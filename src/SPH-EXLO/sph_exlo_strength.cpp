@@ -42,11 +42,6 @@ double radial_return(double *s, double yield, double shear_modulus)
   return (seq - yield) / (3.0 * shear_modulus);
 }
 
-double ElasticPerfectlyPlastic::return_map(double *s, const PlasticState &) const
-{
-  return radial_return(s, yield_, shear_);
-}
-
 /* ---------------------------------------------------------------------- */
 
 JohnsonCook::JohnsonCook(ParamList &params)
@@ -88,11 +83,6 @@ double JohnsonCook::flow_stress(const PlasticState &state) const
   const double T = troom_ + heat_fraction_ * std::fmax(state.energy, 0.0) / cv_;
   const double Tstar = std::fmin(std::fmax((T - troom_) / (tmelt_ - troom_), 0.0), 1.0);
   return hardening * rate * (1.0 - std::pow(Tstar, m_));
-}
-
-double JohnsonCook::return_map(double *s, const PlasticState &state) const
-{
-  return radial_return(s, flow_stress(state), shear_);
 }
 
 /* ---------------------------------------------------------------------- */

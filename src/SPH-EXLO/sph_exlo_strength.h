@@ -71,46 +71,54 @@ class ElasticStrength : public StrengthModel {
   double shear_;
 };
 
-// elastic-perfectly-plastic with the von Mises yield criterion and radial return
-// (Wilkins 1964, Methods Comput. Phys. 3, 211): when 3 J2 > Y0^2 the deviator is
-// scaled by Y0/sqrt(3 J2); the equivalent plastic strain grows by
-// (sqrt(3 J2) - Y0)/(3 G).
-class ElasticPerfectlyPlastic : public StrengthModel {
+// von Mises plasticity with radial return (Wilkins 1964, Methods Comput. Phys. 3, 211):
+// the deviator is elastic with shear modulus G up to the flow stress Y of the model;
+// when 3 J2 > Y^2 it is scaled by Y/sqrt(3 J2), and the equivalent plastic strain grows
+// by (sqrt(3 J2) - Y)/(3 G)
+class VonMisesPlasticity : public StrengthModel {
+ public:
+  double shear_modulus() const override { return shear_; }
+  using StrengthModel::return_map;
+  double return_map(double *s, const PlasticState &state) const override
+  {
+    return radial_return(s, flow_stress(state), shear_);
+  }
+
+ protected:
+  double shear_;
+};
+
+// elastic-perfectly-plastic: the flow stress is the constant Y0
+class ElasticPerfectlyPlastic : public VonMisesPlasticity {
  public:
   explicit ElasticPerfectlyPlastic(ParamList &params);
   const char *style() const override { return "elastic-perfectly-plastic"; }
-  double shear_modulus() const override { return shear_; }
-  using StrengthModel::return_map;
-  double return_map(double *s, const PlasticState &state) const override;
   double flow_stress(const PlasticState &) const override { return yield_; }
   double yield_stress() const { return yield_; }
 
  private:
-  double shear_, yield_;
+  double yield_;
 };
 
 // Johnson-Cook flow stress (Johnson & Cook 1983, Proc. 7th Int. Symp. Ballistics, 541)
 //   Y = (A + B epsp^n) (1 + C ln max(edot/edot0, 1)) (1 - T*^m),
 //   T* = (T - T_room)/(T_melt - T_room) clipped to [0, 1], T = T_room + f e/c_v,
-// with the von Mises radial return of the elastic-perfectly-plastic model at the flow
-// stress of the particle's current plastic strain, strain rate and temperature. The
+// with the von Mises radial return at the flow stress of the particle's current
+// plastic strain, strain rate and temperature. The
 // temperature takes the fraction f (keyword heat_fraction, default 1) of the specific
 // internal energy as heat. The elastic part of e is small next to the plastic work in
 // the impacts this model is meant for, so f < 1 stands in for a Taylor-Quinney
 // coefficient, the fraction of plastic work that becomes heat, which would otherwise
 // need a separate plastic-work variable per particle.
-class JohnsonCook : public StrengthModel {
+class JohnsonCook : public VonMisesPlasticity {
  public:
   explicit JohnsonCook(ParamList &params);
   const char *style() const override { return "johnson-cook"; }
-  double shear_modulus() const override { return shear_; }
-  using StrengthModel::return_map;
-  double return_map(double *s, const PlasticState &state) const override;
   double flow_stress(const PlasticState &state) const override;
   bool uses_energy() const override { return true; }
 
  private:
-  double shear_, A_, B_, n_, C_, m_, edot0_, troom_, tmelt_, cv_, heat_fraction_;
+  double A_, B_, n_, C_, m_, edot0_, troom_, tmelt_, cv_, heat_fraction_;
 };
 
 // factory over the table of strength styles; throws MaterialError for an unknown style
