@@ -165,7 +165,7 @@ TillotsonEOS::TillotsonEOS(double rho0, ParamList &params) : EquationOfState(rho
   if (!(Ecv_ > Eiv_))
     throw MaterialError("eos tillotson Ecv must be greater than Eiv, got Ecv " +
                         format_number(Ecv_) + " and Eiv " + format_number(Eiv_));
-  c0_ = std::sqrt(A_ / rho0_);
+  c0_ = std::sqrt(A_ / rho0_);    // the bulk sound speed at (rho0, e = 0)
 }
 
 TillotsonEOS::Region TillotsonEOS::region(double rho, double e) const

@@ -165,7 +165,6 @@ class TillotsonEOS : public EquationOfState {
 
  private:
   double A_, B_, a_, b_, alpha_, beta_, E0_, Eiv_, Ecv_;
-  // c0 = sqrt(A / rho0), the bulk sound speed at (rho0, e = 0)
   double bulk_sound_speed_sq(double rho, double e) const override;
   // value and partial derivatives of one branch at (rho, e), rho > 0
   struct Branch {
