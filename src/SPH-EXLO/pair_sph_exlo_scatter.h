@@ -122,9 +122,8 @@ void PairSPHExlo::scatter_pairs(const Rows &rows, bool threaded, const StartAtom
                                 const Visit &visit)
 {
   const int *numneigh = list->numneigh;
-  const int *own_body = same_body;
-  auto range = [numneigh, own_body](int i) {
-    return std::pair<int, int>(0, own_body ? own_body[i] : numneigh[i]);
+  auto range = [this, numneigh](int i) {
+    return std::pair<int, int>(0, body_neighbours(i, numneigh));
   };
   const int ran = scatter_half_list(atom, force->newton_pair, list, threaded ? loop_threads() : 1,
                                     scatter_records, rows, range, start_atom, visit);
