@@ -100,38 +100,37 @@ def percent(x):
     return "n/a" if x is None else f"{100.0 * x:+.3g} %"
 
 
-def issue_runs(args, emit):
-    emit("## 1. The issue's runs: adaptive step, 20 000 steps, integrator pc")
+def energy_table(args, emit, title, first_columns, cases):
+    """A table of the energy change and the integration error of each case
+    (cells of the first columns, integrator, viscosity, steps, cfl), with the baseline's
+    energy change beside them if there is one."""
+    emit(f"## {title}")
     emit("")
-    emit("| viscosity | cfl | energy change | integration error |"
+    emit("| " + " | ".join(first_columns) + " | energy change | integration error |"
          + (" baseline: energy change |" if args.baseline else ""))
-    emit("|---|---|---|---|" + ("---|" if args.baseline else ""))
-    for viscosity, cfl in [("limited", 0.3), ("limited", 0.1), ("Monaghan", 0.3)]:
-        _, _, change, error = run("pc", viscosity, 20000, cfl=cfl)
-        row = f"| {viscosity} | {cfl} | {percent(change)} | {percent(error)} |"
+    emit("|" + "---|" * (len(first_columns) + 2) + ("---|" if args.baseline else ""))
+    for cells, integrator, viscosity, steps, cfl in cases:
+        _, _, change, error = run(integrator, viscosity, steps, cfl=cfl)
+        row = "| " + " | ".join(str(c) for c in cells) + f" | {percent(change)} | {percent(error)} |"
         if args.baseline:
-            row += f" {percent(run('pc', viscosity, 20000, cfl=cfl, plugin=args.baseline)[2])} |"
+            baseline = run(integrator, viscosity, steps, cfl=cfl, plugin=args.baseline)
+            row += f" {percent(baseline[2])} |"
         emit(row)
-
     emit("")
+
+
+def issue_runs(args, emit):
+    cases = [((viscosity, cfl), "pc", viscosity, 20000, cfl)
+             for viscosity, cfl in [("limited", 0.3), ("limited", 0.1), ("Monaghan", 0.3)]]
+    energy_table(args, emit, "1. The issue's runs: adaptive step, 20 000 steps, integrator pc",
+                 ["viscosity", "cfl"], cases)
 
 
 def both_integrators(args, emit):
-    emit("## 2. Both integrators, cfl 0.3, 5000 steps")
-    emit("")
-    emit("| viscosity | integrator | energy change | integration error |"
-         + (" baseline: energy change |" if args.baseline else ""))
-    emit("|---|---|---|---|" + ("---|" if args.baseline else ""))
-    for viscosity in VISCOSITIES:
-        for integrator in ("pc", "staggered"):
-            _, _, change, error = run(integrator, viscosity, 5000, cfl=0.3)
-            row = f"| {viscosity} | {integrator} | {percent(change)} | {percent(error)} |"
-            if args.baseline:
-                baseline = run(integrator, viscosity, 5000, cfl=0.3, plugin=args.baseline)
-                row += f" {percent(baseline[2])} |"
-            emit(row)
-
-    emit("")
+    cases = [((viscosity, integrator), integrator, viscosity, 5000, 0.3)
+             for viscosity in VISCOSITIES for integrator in ("pc", "staggered")]
+    energy_table(args, emit, "2. Both integrators, cfl 0.3, 5000 steps",
+                 ["viscosity", "integrator"], cases)
 
 
 def accuracy(args, emit):

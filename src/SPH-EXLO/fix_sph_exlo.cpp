@@ -95,7 +95,7 @@ FixSPHExlo::FixSPHExlo(LAMMPS *lmp, int narg, char **arg) :
   size_vector = 7;
   global_freq = 1;
   extvector = 1;
-  extlist = new int[6]{1, 1, 1, 0, 1, 1};
+  extlist = new int[7]{1, 1, 1, 0, 1, 1, 1};    // size_vector values: the time step is intensive
   comm_forward = FORWARD_SIZE;
   wd_header = 1;    // only to warn when write_data cannot hold the state
   for (int &index : property_index) index = -1;

@@ -204,7 +204,6 @@ void SPHExloContact::prepare(NeighList *list)
   contact_energy_local = 0.0;
   friction_heat_local = 0.0;
   if (neighbor->ncalls != partition_build || list != partition_list) partition_neighbours(list);
-  contact_omega.assign(atom->nlocal, 0.0);
 }
 
 /* ----------------------------------------------------------------------

@@ -408,19 +408,18 @@ void SPHExloGuards::check_energy(const EnergyTerms &terms, bigint step)
   const std::string text = by_integration
       ? fmt::format(
             "{}: the integration error of the energy reached {:+.3g} (relative to {:.6g}) at step "
-            "{}, "
-            "above {}: the kicks of the predictor-corrector gave {:.6g} of kinetic energy that the "
-            "heating rates of the force evaluations did not take, the energy update took it from "
-            "the internal energy (kinetic {:.6g}, internal {:.6g}). An error that grows like this "
-            "is an undamped mode the predictor-corrector amplifies (no viscosity, or one too weak "
-            "for the flow): a viscosity that damps it, a smaller cfl or integrator staggered",
+            "{}, above {}: the kicks of the predictor-corrector gave {:.6g} of kinetic energy that "
+            "the heating rates of the force evaluations did not take, the energy update took it "
+            "from the internal energy (kinetic {:.6g}, internal {:.6g}). An error that grows like "
+            "this is an undamped mode the predictor-corrector amplifies (no viscosity, or one too "
+            "weak for the flow): a viscosity that damps it, a smaller cfl or integrator staggered",
             cmd, integration, scale, step, bound, terms.integration - energy_start.integration,
             terms.kinetic, terms.internal)
       : fmt::format(
             "{}: the energy balance drifted by {:+.3g} (relative to {:.6g}) at step {}, above {}: "
             "kinetic {:.6g}, internal {:.6g}, contact {:.6g}, work on the walls {:.6g}; at the "
-            "start "
-            "of the run kinetic {:.6g}, internal {:.6g}, contact {:.6g}, work on the walls {:.6g}. "
+            "start of the run kinetic {:.6g}, internal {:.6g}, contact {:.6g}, work on the walls "
+            "{:.6g}. "
             "Energy appearing or vanishing without a cause is a sign of an unstable step (cfl, "
             "timestep), a viscosity too weak for the impact, or particles passing each other",
             cmd, drift, scale, step, bound, terms.kinetic, terms.internal, terms.contact,
